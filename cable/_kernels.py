@@ -23,7 +23,8 @@ discretisation: exact for input linear over a step):
 Every step also accumulates the discrete energy exchange terms, so that with the stored energy of
 `stored_energy` (span plus point masses) the balance closes to round-off:
     energy[0] += work of the attachments on the span   sum_p G_att,p (u_p^{n+1} - u_p^{n-1}) / 2
-    energy[1] += work of the harmonic sources           the same with G_src,p
+    energy[1] += work of the harmonic sources           the same with G_src,p, plus the distributed
+                                                        load h f_j (y_j^{n+1} - y_j^{n-1}) / 2
     energy[2] += viscous dissipation of the span        h c sum_j (y_j^{n+1} - y_j^{n-1})^2 / (4 dt)
     energy[3] += dissipation of the point dashpots      c_p (u_p^{n+1} - u_p^{n-1})^2 / (4 dt)
 """
@@ -68,7 +69,7 @@ def point_values(y, nodes, weights, out):
 @njit(cache=True, error_model="numpy", boundscheck=False,
       fastmath={"reassoc", "contract", "nsz", "arcp"})
 def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damping, node_length,
-            dt, t0, steps,
+            dt, t0, steps, node_load, load_omega,
             pt_nodes, pt_weights, pt_mass, pt_damping, woodbury, harmonic,
             ad, b0, b1, cd, dd, att_state, u_prev,
             rec_nodes, rec_weights, record_every, record_offset, records, energy):
@@ -91,6 +92,9 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
         Step [s] and the time of y_curr [s].
     steps : int
         Number of steps.
+    node_load, load_omega : (N + 1 + 6,) float array, float
+        Distributed load per unit length [N/m] at each node, applied as node_load sin(load_omega t):
+        the per-node force hook (an all-zero array costs nothing).
     pt_nodes, pt_weights : (P, 4) arrays
         Padded node indices and interpolation weights of the attachment points.
     pt_mass, pt_damping : (P,) float arrays
@@ -143,6 +147,10 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
     dissipated = 0.0
     dashpot = 0.0
     row = record_offset
+    has_load = False
+    for i in range(first, last):
+        if node_load[i] != 0.0:
+            has_load = True
     for step in range(steps):
         t = t0 + step * dt
         fill_ghosts(y_curr, intervals, ghost_sign)
@@ -174,6 +182,10 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
             y_next[i] = (s0 * y_curr[i] - s1 * (y_curr[i - 1] + y_curr[i + 1])
                          - s2 * (y_curr[i - 2] + y_curr[i + 2]) - s3 * (y_curr[i - 3] + y_curr[i + 3])
                          - r_prev * y_prev[i])
+        if has_load:
+            load_scale = scale * np.sin(load_omega * t)
+            for i in range(first, last):
+                y_next[i] += load_scale * node_load[i]
         # point loads: external force plus the explicit part of the point mass and dashpot
         for p in range(n_points):
             rhs_point[p] = (force[p] + source[p] + pt_mass[p] * (2.0 * u_curr[p] - u_prev[p]) / (dt * dt)
@@ -202,6 +214,11 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
             dy = y_next[i] - y_prev[i]
             acc += dy * dy
         dissipated += node_damping * acc / (4.0 * dt)
+        if has_load:
+            acc = 0.0
+            for i in range(first, last):
+                acc += node_load[i] * (y_next[i] - y_prev[i])
+            work_src += 0.5 * node_length * np.sin(load_omega * t) * acc
         # rotate levels: prev <- curr <- next
         for p in range(n_points):
             u_prev[p] = u_curr[p]

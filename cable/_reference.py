@@ -30,7 +30,7 @@ def stiffness(y, intervals, weights):
 
 
 def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damping, node_length,
-            dt, t0, steps, pt_nodes, pt_weights, pt_mass, pt_damping, woodbury, harmonic,
+            dt, t0, steps, node_load, load_omega, pt_nodes, pt_weights, pt_mass, pt_damping, woodbury, harmonic,
             ad, b0, b1, cd, dd, att_state, u_prev, rec_nodes, rec_weights, record_every,
             record_offset, records, energy):
     """NumPy version of `_kernels.advance` (same arguments, same in-place updates)."""
@@ -53,7 +53,8 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
             source[int(p)] += amp * np.sin(omega * t + phase)
         y_next = np.zeros_like(y_curr)
         y_next[inner] = (c_curr * y_curr[inner] - c_prev * y_prev[inner]
-                         - node_length * stiffness(y_curr, intervals, weights)) / d
+                         - node_length * stiffness(y_curr, intervals, weights)
+                         + node_length * np.sin(load_omega * t) * node_load[inner]) / d
         rhs = force + source + pt_mass * (2 * u_curr - u_prev) / dt**2 + pt_damping * u_prev / (2 * dt)
         np.add.at(y_next, pt_nodes, pt_weights * rhs[:, None] / d)
         corr = woodbury @ np.sum(pt_weights * y_next[pt_nodes], axis=1)
@@ -61,7 +62,8 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
         u_next = np.sum(pt_weights * y_next[pt_nodes], axis=1)
         du = u_next - u_prev
         energy[0] += np.sum(force * du) * 0.5
-        energy[1] += np.sum(source * du) * 0.5
+        energy[1] += np.sum(source * du) * 0.5 + 0.5 * node_length * np.sin(load_omega * t) * np.sum(
+            node_load[inner] * (y_next[inner] - y_prev[inner]))
         energy[2] += node_damping * np.sum((y_next[inner] - y_prev[inner]) ** 2) / (4 * dt)
         energy[3] += np.sum(pt_damping * du**2) / (4 * dt)
         u_prev[:] = u_curr

@@ -6,6 +6,7 @@ Plug-ins reach the compiled loop as numbers only:
   hold, one input: the displacement at the point, one output: the force on the span), the form that
   absorbers/ compiles dampers to;
 * `HarmonicForce`: F = amplitude sin(2 pi f t + phase) at a point;
+* `DistributedLoad`: a load per unit length q(x) sin(2 pi f t), the per-node force hook;
 * `outputs`: linear functionals of the nodal displacements recorded every `record_every` steps
   (probes, clamp curvature: cable/strain.py).
 """
@@ -55,6 +56,17 @@ class HarmonicForce:
     phase_rad: float = 0.0
 
 
+@dataclass(frozen=True)
+class DistributedLoad:
+    """Load per unit length amplitude_n_per_m(x) sin(2 pi f t) [N/m] over the span.
+
+    `amplitude_n_per_m` holds one value per grid node (N + 1, supports included).
+    """
+
+    amplitude_n_per_m: np.ndarray
+    frequency_hz: float
+
+
 def _block_diagonal(attachments):
     """Stack the attachments' state-space systems into one block-diagonal system."""
     n_points = len(attachments)
@@ -89,7 +101,8 @@ class SpanSolver:
     record_every : int
     """
 
-    def __init__(self, model: SpanModel, attachments=(), sources=(), outputs=None, record_every=1):
+    def __init__(self, model: SpanModel, attachments=(), sources=(), outputs=None, record_every=1,
+                 load: DistributedLoad | None = None):
         self.model = model
         self.record_every = int(record_every)
         if self.record_every < 1:
@@ -115,6 +128,14 @@ class SpanSolver:
         self.weights = model.weights()
         self.woodbury = self._woodbury()
         size = model.intervals + 1 + 2 * GHOSTS
+        self.node_load = np.zeros(size)
+        self.load_omega = 0.0
+        if load is not None:
+            amplitude = np.asarray(load.amplitude_n_per_m, dtype=float)
+            if amplitude.shape != (model.intervals + 1,):
+                raise InputError(f"distributed load: expected {model.intervals + 1} nodal values")
+            self.node_load[GHOSTS:GHOSTS + model.intervals + 1] = amplitude
+            self.load_omega = 2 * np.pi * load.frequency_hz
         self.y_prev = np.zeros(size)
         self.y_curr = np.zeros(size)
         self.att_state = np.zeros(self.ad.shape[0])
@@ -170,7 +191,7 @@ class SpanSolver:
         self.y_prev, self.y_curr = _kernels.advance(
             self.y_prev, self.y_curr, self.model.intervals, self.model.ghost_sign, self.weights,
             self.node_mass, self.node_damping, self.node_length, self.dt, self.time_s, steps,
-            self.pt_nodes, self.pt_weights, self.pt_mass, self.pt_damping, self.woodbury,
+            self.node_load, self.load_omega, self.pt_nodes, self.pt_weights, self.pt_mass, self.pt_damping, self.woodbury,
             self.harmonic, self.ad, self.b0, self.b1, self.cd, self.dd, self.att_state, self.u_prev,
             self.rec_nodes, self.rec_weights, self.record_every, offset, records, self.energy)
         self.steps_done += steps

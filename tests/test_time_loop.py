@@ -8,7 +8,7 @@ import pytest
 from cable import _kernels, _reference
 from cable.grid import Grid, choose_grid
 from cable.model import SpanModel
-from cable.solver import HarmonicForce, PointAttachment, SpanSolver
+from cable.solver import DistributedLoad, HarmonicForce, PointAttachment, SpanSolver
 
 from conftest import DRAKE_TENSION_N
 
@@ -93,8 +93,10 @@ def _solver(drake):
     model = _span(drake, length=12.0, damping=0.05)
     outputs = (np.array([[model.padded(5), model.padded(6)], [model.padded(40), model.padded(41)]]),
                np.array([[0.5, 0.5], [1.0, 0.0]]))
+    load = DistributedLoad(np.sin(np.pi * model.grid.x_m / 12.0) * 0.5, 41.0)
     return SpanSolver(model, attachments=[_attachment(model.grid.dt_s)],
-                      sources=[HarmonicForce(7.71, 20.0, 37.0, 0.3)], outputs=outputs, record_every=3)
+                      sources=[HarmonicForce(7.71, 20.0, 37.0, 0.3)], outputs=outputs, record_every=3,
+                      load=load)
 
 
 def test_compiled_step_equals_numpy_twin(drake):
@@ -102,14 +104,14 @@ def test_compiled_step_equals_numpy_twin(drake):
     steps = 600
     rec_a = a.advance(steps)
     args = [b.y_prev, b.y_curr, b.model.intervals, b.model.ghost_sign, b.weights, b.node_mass,
-            b.node_damping, b.node_length, b.dt, 0.0, steps, b.pt_nodes, b.pt_weights, b.pt_mass,
+            b.node_damping, b.node_length, b.dt, 0.0, steps, b.node_load, b.load_omega, b.pt_nodes, b.pt_weights, b.pt_mass,
             b.pt_damping, b.woodbury, b.harmonic, b.ad, b.b0, b.b1, b.cd, b.dd, b.att_state, b.u_prev,
             b.rec_nodes, b.rec_weights, b.record_every, 0, np.zeros_like(rec_a), b.energy]
     y_prev, y_curr = _reference.advance(*args)
     scale = np.abs(a.y_curr).max()
     assert scale > 0
     assert np.max(np.abs(a.y_curr - y_curr)) < 1e-11 * scale
-    assert np.max(np.abs(rec_a - args[28])) < 1e-11 * scale
+    assert np.max(np.abs(rec_a - args[30])) < 1e-11 * scale
     assert np.allclose(a.energy, b.energy, rtol=1e-10, atol=1e-18)
     assert np.allclose(a.att_state, b.att_state, rtol=1e-10)
 
@@ -158,3 +160,19 @@ def test_interpolation_is_exact_for_cubics(drake):
         value = (xp / 12.0) ** 3 - 0.3 * (xp / 12.0) ** 2 + 0.02 * xp / 12
         assert weights @ y[nodes] == pytest.approx(value, rel=1e-10)
     assert _kernels.GHOSTS == 3
+
+
+def test_uniform_distributed_load_matches_exact_string_response():
+    # damped pinned string under q sin(wt): y = q / (T kappa^2) (cos(kappa (x - L/2)) / cos(kappa L/2) - 1)
+    length, tension, mass, c, q, f = 10.0, 1000.0, 1.0, 4.0, 2.0, 17.0
+    grid = choose_grid(length, tension, mass, 0.0, 200.0)
+    model = SpanModel(length, tension, mass, 0.0, "pinned", c, grid)
+    mid = model.padded(model.intervals // 2)
+    solver = SpanSolver(model, outputs=(np.array([[mid]]), np.array([[1.0]])),
+                        load=DistributedLoad(np.full(model.intervals + 1, q), f))
+    solver.advance(int(6.0 / grid.dt_s))
+    records = solver.advance(int(1.0 / grid.dt_s))[:, 0]
+    w = 2 * math.pi * f
+    kappa = np.sqrt((mass * w**2 - 1j * c * w) / tension)
+    exact = q / (tension * kappa**2) * (1 / np.cos(kappa * length / 2) - 1)
+    assert 0.5 * (records.max() - records.min()) == pytest.approx(abs(exact), rel=0.01)
