@@ -14,6 +14,7 @@ import sys
 from cable.errors import InputError
 
 from . import commands
+from .absorber_commands import register_absorber
 
 
 class _Parser(argparse.ArgumentParser):
@@ -28,7 +29,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="stockbridge", description="Aeolian vibration of overhead conductors and "
                      "Stockbridge dampers.")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser, metavar="COMMAND")
-    for register in commands.REGISTRY:
+    for register in [*commands.REGISTRY, register_absorber]:
         register(sub)
     return parser
 

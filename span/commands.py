@@ -108,4 +108,4 @@ def register_modes(sub):
     p.set_defaults(handler=modes_command)
 
 
-REGISTRY = [register_conductors, register_modes]
+REGISTRY = [register_conductors, register_modes]  # span/cli.py adds the other modules' commands
