@@ -7,8 +7,9 @@ i.e. m2 >= F / (X_max w_force^2). The coupled natural frequencies of the undampe
     Omega^2 = [wn^2 + (1 + mu) wa^2 -+ sqrt((wn^2 + (1 + mu) wa^2)^2 - 4 wn^2 wa^2)] / 2,
 
 separate monotonically as mu grows (the lower one falls from min(wn, wa), the upper one rises from
-max(wn, wa)), so the admissible mass ratios for "both outside [LO, HI]" are found by a scan and
-bisection; the design is the lightest absorber satisfying both constraints.
+max(wn, wa)). The characteristic equation (wn^2 - Omega^2)(wa^2 - Omega^2) = mu wa^2 Omega^2 gives the
+mass ratio at which a coupled frequency crosses a band edge in closed form, so the lightest design is
+the smallest of {amplitude mass ratio, crossing of LO, crossing of HI} that satisfies both constraints.
 
 Damped absorber for the widest operating range around the primary's natural frequency: Den Hartog's
 optimum (absorbers/classic.py), k2 = m2 (f_opt wn)^2, c2 = 2 zeta_opt m2 wn.
@@ -17,9 +18,6 @@ optimum (absorbers/classic.py), k2 = m2 (f_opt wn)^2, c2 = 2 zeta_opt m2 wn.
 from __future__ import annotations
 
 import math
-
-import numpy as np
-from scipy.optimize import brentq
 
 from cable.errors import InputError
 
@@ -35,6 +33,15 @@ def coupled_frequencies_rad_s(mu, wn, wa) -> tuple[float, float]:
 
 def _outside(mu, wn, wa, lo, hi) -> bool:
     return all(not (lo <= w <= hi) for w in coupled_frequencies_rad_s(mu, wn, wa))
+
+
+def crossing_mass_ratio(omega, wn, wa) -> float:
+    """Mass ratio at which a coupled natural frequency equals omega [rad/s] (module docstring)."""
+    return (wn**2 - omega**2) * (wa**2 - omega**2) / (wa**2 * omega**2)
+
+
+#: Relative margin that puts a band-edge crossing strictly outside the band.
+EDGE_MARGIN = 1e-9
 
 
 def design_undamped(primary_mass_kg, primary_frequency_hz, force_n, force_frequency_hz,
@@ -56,23 +63,15 @@ def design_undamped(primary_mass_kg, primary_frequency_hz, force_n, force_freque
     wa = 2 * math.pi * force_frequency_hz
     lo_w, hi_w = 2 * math.pi * lo, 2 * math.pi * hi
     mu_amplitude = force_n / (max_absorber_amplitude_m * wa**2) / primary_mass_kg
-    # smallest mu >= mu_amplitude with both coupled frequencies outside the band
-    grid = np.geomspace(1e-6, max_mass_ratio, 4000)
-    candidates = [mu_amplitude] + [m for m in grid if m > mu_amplitude]
-    mu = next((m for m in candidates if _outside(m, wn, wa, lo_w, hi_w)), None)
-    if mu is None or mu > max_mass_ratio:
+    crossings = [crossing_mass_ratio(w, wn, wa) * (1 + EDGE_MARGIN) for w in (lo_w, hi_w)]
+    candidates = sorted(m for m in (mu_amplitude, *crossings) if m >= mu_amplitude)
+    mu = next((m for m in candidates if m <= max_mass_ratio and _outside(m, wn, wa, lo_w, hi_w)), None)
+    if mu is None:
         raise InputError(
             f"--avoid-band-hz: no absorber up to mass ratio {max_mass_ratio:g} keeps both coupled "
             f"frequencies outside {lo:g}-{hi:g} Hz with amplitude <= {max_absorber_amplitude_m:g} m "
             f"(raise --max-mass-ratio or change the band)")
-    governs = "amplitude"
-    if mu > mu_amplitude:
-        governs = "band"
-        previous = candidates[candidates.index(mu) - 1]
-        mu = brentq(lambda m: 0.5 - _outside(m, wn, wa, lo_w, hi_w), previous, mu, xtol=1e-12)
-        mu = mu * (1 + 1e-9)
-        while not _outside(mu, wn, wa, lo_w, hi_w):
-            mu *= 1 + 1e-9
+    governs = "amplitude" if mu == mu_amplitude else "band"
     m2 = mu * primary_mass_kg
     k2 = m2 * wa**2
     k1 = primary_mass_kg * wn**2

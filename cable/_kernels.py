@@ -183,7 +183,8 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
                          - s2 * (y_curr[i - 2] + y_curr[i + 2]) - s3 * (y_curr[i - 3] + y_curr[i + 3])
                          - r_prev * y_prev[i])
         if has_load:
-            load_scale = scale * np.sin(load_omega * t)
+            load_phase = np.sin(load_omega * t)
+            load_scale = scale * load_phase
             for i in range(first, last):
                 y_next[i] += load_scale * node_load[i]
         # point loads: external force plus the explicit part of the point mass and dashpot
@@ -218,7 +219,7 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
             acc = 0.0
             for i in range(first, last):
                 acc += node_load[i] * (y_next[i] - y_prev[i])
-            work_src += 0.5 * node_length * np.sin(load_omega * t) * acc
+            work_src += 0.5 * node_length * load_phase * acc
         # rotate levels: prev <- curr <- next
         for p in range(n_points):
             u_prev[p] = u_curr[p]

@@ -30,8 +30,8 @@ def stiffness(y, intervals, weights):
 
 
 def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damping, node_length,
-            dt, t0, steps, node_load, load_omega, pt_nodes, pt_weights, pt_mass, pt_damping, woodbury, harmonic,
-            ad, b0, b1, cd, dd, att_state, u_prev, rec_nodes, rec_weights, record_every,
+            dt, t0, steps, node_load, load_omega, pt_nodes, pt_weights, pt_mass, pt_damping, woodbury,
+            harmonic, ad, b0, b1, cd, dd, att_state, u_prev, rec_nodes, rec_weights, record_every,
             record_offset, records, energy):
     """NumPy version of `_kernels.advance` (same arguments, same in-place updates)."""
     g = GHOSTS

@@ -191,8 +191,8 @@ class SpanSolver:
         self.y_prev, self.y_curr = _kernels.advance(
             self.y_prev, self.y_curr, self.model.intervals, self.model.ghost_sign, self.weights,
             self.node_mass, self.node_damping, self.node_length, self.dt, self.time_s, steps,
-            self.node_load, self.load_omega, self.pt_nodes, self.pt_weights, self.pt_mass, self.pt_damping, self.woodbury,
-            self.harmonic, self.ad, self.b0, self.b1, self.cd, self.dd, self.att_state, self.u_prev,
+            self.node_load, self.load_omega, self.pt_nodes, self.pt_weights, self.pt_mass,
+            self.pt_damping, self.woodbury, self.harmonic, self.ad, self.b0, self.b1, self.cd, self.dd, self.att_state, self.u_prev,
             self.rec_nodes, self.rec_weights, self.record_every, offset, records, self.energy)
         self.steps_done += steps
         self.time_s = self.steps_done * self.dt

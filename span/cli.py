@@ -13,8 +13,11 @@ import sys
 
 from cable.errors import InputError
 
-from . import commands
 from .absorber_commands import register_absorber
+from .commands import register_conductors, register_modes
+
+#: Every subcommand's registration function.
+REGISTRY = [register_conductors, register_modes, register_absorber]
 
 
 class _Parser(argparse.ArgumentParser):
@@ -29,7 +32,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="stockbridge", description="Aeolian vibration of overhead conductors and "
                      "Stockbridge dampers.")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser, metavar="COMMAND")
-    for register in [*commands.REGISTRY, register_absorber]:
+    for register in REGISTRY:
         register(sub)
     return parser
 

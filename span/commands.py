@@ -1,7 +1,7 @@
 """Subcommands of the cable model: `conductors` and `modes`.
 
 Each `register_*` adds a subparser whose handler returns a `Report` (text for people, data for
---json). span/cli.py prints it and turns InputError into exit status 2.
+--json). span/cli.py registers them, prints the report and turns InputError into exit status 2.
 """
 
 from __future__ import annotations
@@ -107,5 +107,3 @@ def register_modes(sub):
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(handler=modes_command)
 
-
-REGISTRY = [register_conductors, register_modes]  # span/cli.py adds the other modules' commands

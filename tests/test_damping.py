@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from cable.damping import POWER_LAWS, SelfDamping, lilien_constant
+from cable.damping import SelfDamping, lilien_constant
 from cable.errors import InputError
 from cable.grid import choose_grid
 from cable.model import SpanModel
@@ -23,7 +23,6 @@ def test_lilien_constant_for_drake(drake):
 def test_time_domain_dissipation_equals_power_law_at_reference(drake):
     # a standing wave at the reference frequency and amplitude must lose P/L * L per second
     length = 30.0
-    law = SelfDamping("noiseux-1991")
     grid = choose_grid(length, DRAKE_TENSION_N, drake.mass_kg_per_m, drake.ei_max_nm2, 60.0)
     probe = SpanModel(length, DRAKE_TENSION_N, drake.mass_kg_per_m, drake.ei_max_nm2, "pinned", 0.0, grid)
     freqs, shapes = probe.modes(count=10, shapes=True)
@@ -42,7 +41,6 @@ def test_time_domain_dissipation_equals_power_law_at_reference(drake):
     expected = (damping.power_per_length(amplitude, freqs[n], DRAKE_TENSION_N, drake) * length
                 * (1 - math.exp(-decay)) / decay)
     assert measured == pytest.approx(expected, rel=0.01)
-    assert law.law in POWER_LAWS
 
 
 def test_bad_damping_inputs():

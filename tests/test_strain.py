@@ -61,9 +61,16 @@ def test_direct_and_boundary_layer_agree_where_resolved(drake):
     assert abs(direct[1] @ y[direct[0]]) == pytest.approx(abs(layer[1] @ y[layer[0]]), rel=0.01)
 
 
-def test_poffenberger_swart_constant_drake(drake):
-    # K = E d p^2 / (4 (exp(-p xb) - 1 + p xb)), hand value for Drake at 28 kN, EI_min 44.35
-    p = math.sqrt(DRAKE_TENSION_N / drake.ei_min_nm2)
-    hand = 68.9e9 * 4.442e-3 * p**2 / (4 * (math.exp(-p * 0.089) - 1 + p * 0.089))
-    assert poffenberger_swart_constant(68.9e9, 4.442e-3, DRAKE_TENSION_N, drake.ei_min_nm2) == pytest.approx(hand)
-    assert 20e9 < hand < 50e9  # Pa/m: some 20-50 N/mm^2 per mm, the order of EPRI values for ACSR
+def test_poffenberger_swart_constant_agrees_with_clamp_functionals(drake):
+    # Independent route: on an EI_min mode, sigma_a = E_a (d / 2) y''(0) and Y_b = 2 |y_b| (peak-to-
+    # peak), so sigma_a / Y_b from the strain functionals must equal the Poffenberger-Swart K.
+    ei = drake.ei_min_nm2
+    model, f, y, y0 = _mode(drake, 60.0, None, ei, 4)
+    nodes, w = clamp_curvature_functional(model, "A")
+    curvature = abs(w @ y[nodes])
+    nodes, w = ps_displacement_functional(model, "A")
+    y_b = abs(w @ y[nodes])
+    stress = drake.outer_modulus_pa * drake.outer_wire_diameter_m / 2 * curvature
+    k = poffenberger_swart_constant(drake.outer_modulus_pa, drake.outer_wire_diameter_m,
+                                    DRAKE_TENSION_N, ei)
+    assert stress / (2 * y_b) == pytest.approx(k, rel=0.01)

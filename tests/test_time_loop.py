@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from cable import _kernels, _reference
+from cable import _reference
 from cable.grid import Grid, choose_grid
 from cable.model import SpanModel
 from cable.solver import DistributedLoad, HarmonicForce, PointAttachment, SpanSolver
@@ -159,7 +159,6 @@ def test_interpolation_is_exact_for_cubics(drake):
         nodes, weights = model.interpolation(xp)
         value = (xp / 12.0) ** 3 - 0.3 * (xp / 12.0) ** 2 + 0.02 * xp / 12
         assert weights @ y[nodes] == pytest.approx(value, rel=1e-10)
-    assert _kernels.GHOSTS == 3
 
 
 def test_uniform_distributed_load_matches_exact_string_response():
