@@ -134,6 +134,7 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
     r_prev = c_prev / d
     first = np.uint64(g + 1)
     last = np.uint64(g + intervals)
+    one, two, three = np.uint64(1), np.uint64(2), np.uint64(3)
     y_next = np.zeros_like(y_curr)
     u_curr = np.empty(n_points)
     u_next = np.empty(n_points)
@@ -177,11 +178,12 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
             p = int(harmonic[h, 0])
             source[p] += harmonic[h, 1] * np.sin(harmonic[h, 2] * t + harmonic[h, 3])
         # interior update, z = rhs / d, with the constants folded into one seven-point stencil
-        # unsigned indices: no negative-index wraparound test, so the loop vectorises
+        # unsigned index and offsets: no negative-index wraparound select, so the loop vectorises
+        # with contiguous loads (a signed offset would turn every load into a gather)
         for i in range(first, last):
-            y_next[i] = (s0 * y_curr[i] - s1 * (y_curr[i - 1] + y_curr[i + 1])
-                         - s2 * (y_curr[i - 2] + y_curr[i + 2]) - s3 * (y_curr[i - 3] + y_curr[i + 3])
-                         - r_prev * y_prev[i])
+            y_next[i] = (s0 * y_curr[i] - s1 * (y_curr[i - one] + y_curr[i + one])
+                         - s2 * (y_curr[i - two] + y_curr[i + two])
+                         - s3 * (y_curr[i - three] + y_curr[i + three]) - r_prev * y_prev[i])
         if has_load:
             load_phase = np.sin(load_omega * t)
             load_scale = scale * load_phase
