@@ -8,6 +8,7 @@ from absorbers.design import design_damped, design_undamped
 from cable.errors import InputError
 
 from .commands import Report
+from .plots import plot_damped, plot_undamped
 
 
 def undamped_command(args) -> Report:
@@ -26,6 +27,12 @@ def undamped_command(args) -> Report:
         f"primary amplitude {1e3 * r['primary_amplitude_m']:.3g} mm",
         f"governing constraint: {r['governing_constraint']}",
     ])
+    if args.plot:
+        wa = 2 * math.pi * args.force_frequency_hz
+        tuning = args.force_frequency_hz / args.primary_frequency_hz
+        plot_undamped(args.plot, r["mass_ratio"], tuning, [2 * math.pi * f / wa for f in (f1, f2)],
+                      f"undamped absorber, mu = {r['mass_ratio']:.3f}")
+        text += f"\nplot written to {args.plot}"
     return Report(text, r)
 
 
@@ -44,6 +51,9 @@ def damped_command(args) -> Report:
         f"c2 = {r['absorber_damping_n_s_per_m']:.5g} N s/m",
         f"fixed points at {g1:.4g} and {g2:.4g} rad/s; peak |X1|/x_static = {r['peak_amplification']:.4g}",
     ])
+    if args.plot:
+        plot_damped(args.plot, r["mass_ratio"], f"Den Hartog absorber, mu = {r['mass_ratio']:.3f}")
+        text += f"\nplot written to {args.plot}"
     return Report(text, r)
 
 
@@ -63,6 +73,7 @@ def register_absorber(sub):
     u.add_argument("--max-absorber-amplitude", type=float, required=True, metavar="M")
     u.add_argument("--avoid-band-hz", type=float, nargs=2, required=True, metavar=("LO", "HI"))
     u.add_argument("--max-mass-ratio", type=float, default=1.0, help="heaviest absorber, as m2/m1")
+    u.add_argument("--plot", metavar="FILE", help="write the response curves")
     u.add_argument("--json", action="store_true")
     u.set_defaults(handler=undamped_command)
     d = kinds.add_parser("damped", help="Den Hartog optimum absorber for the widest operating range",
@@ -72,5 +83,6 @@ def register_absorber(sub):
     d.add_argument("--primary-frequency-hz", type=float, metavar="HZ")
     d.add_argument("--primary-frequency-rad-s", type=float, metavar="W")
     d.add_argument("--absorber-mass", type=float, required=True, metavar="KG")
+    d.add_argument("--plot", metavar="FILE", help="write the damped family with the fixed points")
     d.add_argument("--json", action="store_true")
     d.set_defaults(handler=damped_command)

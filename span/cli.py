@@ -15,9 +15,10 @@ from cable.errors import InputError
 
 from .absorber_commands import register_absorber
 from .commands import register_conductors, register_modes
+from .damper_commands import register_dampers
 
 #: Every subcommand's registration function.
-REGISTRY = [register_conductors, register_modes, register_absorber]
+REGISTRY = [register_conductors, register_modes, register_absorber, register_dampers]
 
 
 class _Parser(argparse.ArgumentParser):

@@ -1,0 +1,70 @@
+"""Figures of the command line (matplotlib, written to files; no screen needed)."""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from absorbers.classic import DenHartogOptimum, damped_ratios, undamped_ratios  # noqa: E402
+from cable.errors import InputError  # noqa: E402
+
+
+def _save(fig, path):
+    try:
+        fig.savefig(path, dpi=120, bbox_inches="tight")
+    except (OSError, ValueError) as error:
+        raise InputError(f"--plot: cannot write {path} ({error})") from None
+    finally:
+        plt.close(fig)
+
+
+def plot_undamped(path, mu, tuning, coupled_ratios, title):
+    """|X1| / x_static and |X2| / x_static against w / wa (lecture Fig. 12.2 style)."""
+    ratio = np.linspace(0.2, 2.2, 4001)  # w / wa
+    g = ratio * tuning
+    x1, x2 = undamped_ratios(g, mu, tuning)
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    ax.semilogy(ratio, np.abs(x1), label="primary |X1| / x_static")
+    ax.semilogy(ratio, np.abs(x2), "--", label="absorber |X2| / x_static")
+    for r in coupled_ratios:
+        ax.axvline(r, color="grey", lw=0.8)
+        ax.annotate(f"{r:.3f}", (r, 50), rotation=90, fontsize=8)
+    ax.set(xlabel="w / wa", ylabel="amplitude / static deflection", ylim=(1e-2, 1e2), title=title)
+    ax.legend()
+    _save(fig, path)
+
+
+def plot_damped(path, mu, title):
+    """|X1| / x_static for several zeta at Den Hartog's tuning, the fixed points marked."""
+    opt = DenHartogOptimum(mu)
+    g = np.linspace(0.5, 1.5, 3001)
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for zeta in (0.0, 0.05, opt.zeta, 0.4, 10.0):
+        label = f"zeta = {zeta:.3f}" + (" (optimum)" if zeta == opt.zeta else "")
+        ax.plot(g, damped_ratios(g, mu, opt.tuning, zeta)[0], lw=2.2 if zeta == opt.zeta else 1, label=label)
+    for gp in opt.fixed_points:
+        ax.plot(gp, damped_ratios(gp, mu, opt.tuning, 0.1)[0], "ko")
+    ax.set(xlabel="g = w / wn", ylabel="|X1| / x_static", ylim=(0, 4 * opt.peak_amplification),
+           title=title + "\nzeta = c2 / (2 m2 wn)")
+    ax.legend(fontsize=8)
+    _save(fig, path)
+
+
+def plot_damper(path, name, freqs, impedance, power, resonances):
+    """Impedance magnitude, phase and dissipated power against frequency (IEC 61897 test)."""
+    fig, axes = plt.subplots(3, 1, figsize=(7, 8), sharex=True)
+    axes[0].semilogy(freqs, np.abs(impedance))
+    axes[0].set_ylabel("|Z| (N s/m)")
+    axes[1].plot(freqs, np.degrees(np.angle(impedance)))
+    axes[1].set_ylabel("phase (deg)")
+    axes[2].plot(freqs, power)
+    axes[2].set(ylabel="power at 0.1 m/s (W)", xlabel="frequency (Hz)")
+    for ax in axes:
+        for f in np.ravel(resonances):
+            if freqs[0] <= f <= freqs[-1]:
+                ax.axvline(f, color="grey", lw=0.6)
+    axes[0].set_title(f"{name}: virtual characteristic test (resonances in grey)")
+    _save(fig, path)
