@@ -79,6 +79,21 @@ class TwoDofAbsorber:
         det = a11 * a22 - a12 * a12
         return (a22 * f1 - a12 * f2) / det, (a11 * f2 - a12 * f1) / det
 
+    def steady_motion(self, time_s, harmonics):
+        """Steady x1(t), x2(t) [m] under several harmonic loads, by superposition.
+
+        `harmonics`: iterable of (f1 [N], f2 [N], omega [rad/s]) meaning f1 sin(omega t) on the
+        primary and f2 sin(omega t) on the absorber; each is solved alone and the motions added.
+        """
+        t = np.asarray(time_s, dtype=float)
+        x1 = np.zeros_like(t)
+        x2 = np.zeros_like(t)
+        for f1, f2, omega in harmonics:
+            a1, a2 = self.response(omega, f1, f2)
+            x1 += np.imag(a1 * np.exp(1j * omega * t))
+            x2 += np.imag(a2 * np.exp(1j * omega * t))
+        return x1, x2
+
     def natural_frequencies_rad_s(self) -> np.ndarray:
         """Undamped coupled natural frequencies [rad/s], ascending (eigenvalues of M^-1 K)."""
         k = np.array([[self.k1 + self.k2, -self.k2], [-self.k2, self.k2]])

@@ -108,3 +108,21 @@ def test_cli_exit_codes():
     bad = run("undamped", "--primary-mass", "10", "--primary-frequency-hz", "40", "--force", "6000",
               "--force-frequency-hz", "40", "--max-absorber-amplitude", "0.02", "--avoid-band-hz", "50", "30")
     assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "--avoid-band-hz" in bad.stderr
+
+
+def test_two_frequency_superposition_solves_the_equations_of_motion():
+    # x1, x2 from superposition must satisfy (12-1, 12-2 with dampers) at every instant
+    s = TwoDofAbsorber(m1=10.0, k1=4e5, m2=1.5, k2=6e4, c1=20.0, c2=15.0)
+    loads = [(100.0, 0.0, 190.0), (30.0, 12.0, 430.0)]
+    t = np.linspace(0, 0.1, 2001)
+    x1, x2 = s.steady_motion(t, loads)
+    dt = t[1] - t[0]
+    v1, v2 = np.gradient(x1, dt), np.gradient(x2, dt)
+    a1, a2 = np.gradient(v1, dt), np.gradient(v2, dt)
+    f1 = sum(a * np.sin(w * t) for a, _, w in loads)
+    f2 = sum(b * np.sin(w * t) for _, b, w in loads)
+    r1 = s.m1 * a1 + s.c1 * v1 + s.k1 * x1 + s.k2 * (x1 - x2) + s.c2 * (v1 - v2) - f1
+    r2 = s.m2 * a2 + s.k2 * (x2 - x1) + s.c2 * (v2 - v1) - f2
+    inner = slice(5, -5)
+    assert np.max(np.abs(r1[inner])) < 2e-3 * np.max(np.abs(f1))
+    assert np.max(np.abs(r2[inner])) < 2e-3 * np.max(np.abs(f1))
