@@ -47,12 +47,7 @@ def main():
     numpy_steps = max(steps // 50, 100)
     records = np.zeros((numpy_steps, 0))
     start = time.perf_counter()
-    _reference.advance(twin.y_prev, twin.y_curr, twin.model.intervals, twin.model.ghost_sign, twin.weights,
-                       twin.node_mass, twin.node_damping, twin.node_length, twin.dt, 0.0, numpy_steps,
-                       twin.node_load, twin.load_omega,
-                       twin.pt_nodes, twin.pt_weights, twin.pt_mass, twin.pt_damping, twin.woodbury,
-                       twin.harmonic, twin.ad, twin.b0, twin.b1, twin.cd, twin.dd, twin.att_state,
-                       twin.u_prev, twin.rec_nodes, twin.rec_weights, 1, 0, records, twin.energy)
+    _reference.advance(*twin.kernel_arguments(numpy_steps, records, 0))
     numpy_wall = (time.perf_counter() - start) * steps / numpy_steps
     nodes = solver.model.intervals - 1
     result = {

@@ -27,12 +27,19 @@ Every step also accumulates the discrete energy exchange terms, so that with the
                                                         load h f_j (y_j^{n+1} - y_j^{n-1}) / 2
     energy[2] += viscous dissipation of the span        h c sum_j (y_j^{n+1} - y_j^{n-1})^2 / (4 dt)
     energy[3] += dissipation of the point dashpots      c_p (u_p^{n+1} - u_p^{n-1})^2 / (4 dt)
+    energy[4] += work of the wind on the span           h sum_j F_j^n (y_j^{n+1} - y_j^{n-1}) / 2
+
+Wind (wind/_kernels.py) is a force per unit length F_j^n at each node: the lift of a wake oscillator
+(lift_j q_j^n, advanced after the span with the span's acceleration) or the power-curve force
+c(a_j) v_j with the backward velocity v_j = (y_j^n - y_j^{n-1}) / dt.
 """
 
 from __future__ import annotations
 
 import numpy as np
 from numba import njit
+
+from wind._kernels import WIND_NONE, WIND_WAKE, power_curve_coefficient, wake_update
 
 GHOSTS = 3
 
@@ -70,6 +77,8 @@ def point_values(y, nodes, weights, out):
       fastmath={"reassoc", "contract", "nsz", "arcp"})
 def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damping, node_length,
             dt, t0, steps, node_load, load_omega,
+            wind_model, wind_force, wake_q_prev, wake_q_curr, wake_omega, wake_lift, wake_eps,
+            wake_coupling, pc_table, pc_step, pc_omega,
             pt_nodes, pt_weights, pt_mass, pt_damping, woodbury, harmonic,
             ad, b0, b1, cd, dd, att_state, u_prev,
             rec_nodes, rec_weights, record_every, record_offset, records, energy):
@@ -95,6 +104,19 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
     node_load, load_omega : (N + 1 + 6,) float array, float
         Distributed load per unit length [N/m] at each node, applied as node_load sin(load_omega t):
         the per-node force hook (an all-zero array costs nothing).
+    wind_model : int
+        WIND_NONE, WIND_WAKE or WIND_POWER_CURVE.
+    wind_force : (N + 7,) float array
+        Scratch: the wind force per unit length of the current step [N/m].
+    wake_q_prev, wake_q_curr : (N + 7,) float arrays
+        Wake variables at the two latest levels, updated in place.
+    wake_omega, wake_lift : (N + 7,) float arrays
+        Omega = 2 pi St U / D [rad/s] and rho U^2 D C_L0 / 4 [N/m] at each node.
+    wake_eps, wake_coupling : float
+        eps [-] and A / D [1/m] of the wake oscillator.
+    pc_table, pc_step, pc_omega : float array, float, float
+        Power-curve coefficient c(k pc_step) [N s/m^2], its amplitude step [m], and the vibration
+        angular frequency used to estimate the local amplitude [rad/s].
     pt_nodes, pt_weights : (P, 4) arrays
         Padded node indices and interpolation weights of the attachment points.
     pt_mass, pt_damping : (P,) float arrays
@@ -115,7 +137,7 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
         goes to row `record_offset` of `records`.
     records : (R, Q) float array
         Output buffer, one row per record.
-    energy : (4,) float array
+    energy : (5,) float array
         Accumulated energy exchanges [J] (module docstring), updated in place.
     """
     g = GHOSTS
@@ -135,6 +157,9 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
     first = np.uint64(g + 1)
     last = np.uint64(g + intervals)
     one, two, three = np.uint64(1), np.uint64(2), np.uint64(3)
+    wake_next = np.zeros_like(wake_q_curr)
+    work_wind = 0.0
+    inv_dt2 = 1.0 / (dt * dt)
     y_next = np.zeros_like(y_curr)
     u_curr = np.empty(n_points)
     u_next = np.empty(n_points)
@@ -184,6 +209,17 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
             y_next[i] = (s0 * y_curr[i] - s1 * (y_curr[i - one] + y_curr[i + one])
                          - s2 * (y_curr[i - two] + y_curr[i + two])
                          - s3 * (y_curr[i - three] + y_curr[i + three]) - r_prev * y_prev[i])
+        if wind_model != WIND_NONE:
+            if wind_model == WIND_WAKE:
+                for i in range(first, last):
+                    wind_force[i] = wake_lift[i] * wake_q_curr[i]
+            else:
+                for i in range(first, last):
+                    v = (y_curr[i] - y_prev[i]) / dt
+                    a = np.sqrt(y_curr[i] * y_curr[i] + (v / pc_omega) ** 2)
+                    wind_force[i] = power_curve_coefficient(a, pc_table, pc_step) * v
+            for i in range(first, last):
+                y_next[i] += scale * wind_force[i]
         if has_load:
             load_phase = np.sin(load_omega * t)
             load_scale = scale * load_phase
@@ -222,6 +258,20 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
             for i in range(first, last):
                 acc += node_load[i] * (y_next[i] - y_prev[i])
             work_src += 0.5 * node_length * load_phase * acc
+        if wind_model != WIND_NONE:
+            acc = 0.0
+            for i in range(first, last):
+                acc += wind_force[i] * (y_next[i] - y_prev[i])
+            work_wind += 0.5 * node_length * acc
+        if wind_model == WIND_WAKE:
+            # the wake sees the span's acceleration of this step, stored in wind_force as scratch
+            for i in range(first, last):
+                wind_force[i] = (y_next[i] - 2.0 * y_curr[i] + y_prev[i]) * inv_dt2
+            wake_update(wake_q_prev, wake_q_curr, wake_next, wind_force, wake_omega, wake_eps,
+                        wake_coupling, dt, first, last)
+            for i in range(first, last):
+                wake_q_prev[i] = wake_q_curr[i]
+                wake_q_curr[i] = wake_next[i]
         # rotate levels: prev <- curr <- next
         for p in range(n_points):
             u_prev[p] = u_curr[p]
@@ -238,6 +288,7 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
     energy[1] += work_src
     energy[2] += dissipated
     energy[3] += dashpot
+    energy[4] += work_wind
     return y_prev, y_curr
 
 

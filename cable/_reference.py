@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from wind._kernels import WIND_POWER_CURVE, WIND_WAKE
+
 from .grid import GHOSTS
 
 
@@ -30,7 +32,8 @@ def stiffness(y, intervals, weights):
 
 
 def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damping, node_length,
-            dt, t0, steps, node_load, load_omega, pt_nodes, pt_weights, pt_mass, pt_damping, woodbury,
+            dt, t0, steps, node_load, load_omega, wind_model, wind_force, wake_q_prev, wake_q_curr,
+            wake_omega, wake_lift, wake_eps, wake_coupling, pc_table, pc_step, pc_omega, pt_nodes, pt_weights, pt_mass, pt_damping, woodbury,
             harmonic, ad, b0, b1, cd, dd, att_state, u_prev, rec_nodes, rec_weights, record_every,
             record_offset, records, energy):
     """NumPy version of `_kernels.advance` (same arguments, same in-place updates)."""
@@ -51,10 +54,22 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
         source = np.zeros_like(force)
         for p, amp, omega, phase in harmonic:
             source[int(p)] += amp * np.sin(omega * t + phase)
+        wind = np.zeros(intervals - 1)
+        if wind_model == WIND_WAKE:
+            wind = wake_lift[inner] * wake_q_curr[inner]
+        elif wind_model == WIND_POWER_CURVE:
+            v = (y_curr[inner] - y_prev[inner]) / dt
+            amplitude = np.sqrt(y_curr[inner] ** 2 + (v / pc_omega) ** 2)
+            x = amplitude / pc_step
+            last = len(pc_table) - 1
+            inside = np.interp(np.minimum(x, last), np.arange(last + 1), pc_table)
+            coefficient = np.where(x >= last, pc_table[last] * (last / np.maximum(x, last)) ** 2, inside)
+            wind = coefficient * v
         y_next = np.zeros_like(y_curr)
         y_next[inner] = (c_curr * y_curr[inner] - c_prev * y_prev[inner]
                          - node_length * stiffness(y_curr, intervals, weights)
-                         + node_length * np.sin(load_omega * t) * node_load[inner]) / d
+                         + node_length * np.sin(load_omega * t) * node_load[inner]
+                         + node_length * wind) / d
         rhs = force + source + pt_mass * (2 * u_curr - u_prev) / dt**2 + pt_damping * u_prev / (2 * dt)
         np.add.at(y_next, pt_nodes, pt_weights * rhs[:, None] / d)
         corr = woodbury @ np.sum(pt_weights * y_next[pt_nodes], axis=1)
@@ -66,6 +81,16 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
             node_load[inner] * (y_next[inner] - y_prev[inner]))
         energy[2] += node_damping * np.sum((y_next[inner] - y_prev[inner]) ** 2) / (4 * dt)
         energy[3] += np.sum(pt_damping * du**2) / (4 * dt)
+        energy[4] += 0.5 * node_length * np.sum(wind * (y_next[inner] - y_prev[inner]))
+        if wind_model == WIND_WAKE:
+            accel = (y_next[inner] - 2 * y_curr[inner] + y_prev[inner]) / dt**2
+            om = wake_omega[inner]
+            q = wake_q_curr[inner]
+            a = 0.5 * wake_eps * om * (q * q - 1) * dt
+            q_next = (2 * q - wake_q_prev[inner] * (1 - a) - dt**2 * om**2 * q
+                      + dt**2 * wake_coupling * accel) / (1 + a)
+            wake_q_prev[inner] = q
+            wake_q_curr[inner] = q_next
         u_prev[:] = u_curr
         y_prev, y_curr = y_curr, y_next
         if (step + 1) % record_every == 0:

@@ -7,6 +7,8 @@ Plug-ins reach the compiled loop as numbers only:
   absorbers/ compiles dampers to;
 * `HarmonicForce`: F = amplitude sin(2 pi f t + phase) at a point;
 * `DistributedLoad`: a load per unit length q(x) sin(2 pi f t), the per-node force hook;
+* `wind`: a force per unit length at every node from a compiled wind model (wind/forcing.py
+  builds its arrays: model code, wake-oscillator or power-curve parameters);
 * `outputs`: linear functionals of the nodal displacements recorded every `record_every` steps
   (probes, clamp curvature: cable/strain.py).
 """
@@ -102,7 +104,7 @@ class SpanSolver:
     """
 
     def __init__(self, model: SpanModel, attachments=(), sources=(), outputs=None, record_every=1,
-                 load: DistributedLoad | None = None):
+                 load: DistributedLoad | None = None, wind=None):
         self.model = model
         self.record_every = int(record_every)
         if self.record_every < 1:
@@ -136,11 +138,12 @@ class SpanSolver:
                 raise InputError(f"distributed load: expected {model.intervals + 1} nodal values")
             self.node_load[GHOSTS:GHOSTS + model.intervals + 1] = amplitude
             self.load_omega = 2 * np.pi * load.frequency_hz
+        self._set_wind(wind, size)
         self.y_prev = np.zeros(size)
         self.y_curr = np.zeros(size)
         self.att_state = np.zeros(self.ad.shape[0])
         self.u_prev = np.zeros(self.n_points)
-        self.energy = np.zeros(4)
+        self.energy = np.zeros(5)
         self.time_s = 0.0
         self.steps_done = 0
         if outputs is None:
@@ -148,6 +151,44 @@ class SpanSolver:
         self.rec_nodes = np.ascontiguousarray(outputs[0], dtype=np.int64)
         self.rec_weights = np.ascontiguousarray(outputs[1], dtype=float)
         self._scratch = np.zeros(size)
+
+    def _set_wind(self, wind, size):
+        """Padded per-node wind arrays for the kernel (zeros and model 0 without wind)."""
+        n = self.model.intervals + 1
+        nodes = slice(GHOSTS, GHOSTS + n)
+        self.wind_model = 0 if wind is None else int(wind.model)
+        self.wind_force = np.zeros(size)
+        self.wake_q_prev = np.zeros(size)
+        self.wake_q_curr = np.zeros(size)
+        self.wake_omega = np.zeros(size)
+        self.wake_lift = np.zeros(size)
+        self.wake_eps = self.wake_coupling = 0.0
+        self.pc_table = np.zeros(2)
+        self.pc_step = 1.0
+        self.pc_omega = 1.0
+        if wind is None:
+            return
+        for target, values in ((self.wake_omega, wind.wake_omega), (self.wake_lift, wind.wake_lift),
+                               (self.wake_q_curr, wind.wake_q0)):
+            values = np.asarray(values, dtype=float)
+            if values.shape != (n,):
+                raise InputError(f"wind: per-node arrays need {n} values, got {values.shape}")
+            target[nodes] = values
+        self.wake_q_prev[:] = self.wake_q_curr
+        self.wake_eps, self.wake_coupling = float(wind.wake_eps), float(wind.wake_coupling)
+        self.pc_table = np.asarray(wind.pc_table, dtype=float)
+        self.pc_step, self.pc_omega = float(wind.pc_step), float(wind.pc_omega)
+
+    def kernel_arguments(self, steps, records, offset):
+        """The argument list of `_kernels.advance` (and of its NumPy twin) for `steps` steps."""
+        return (self.y_prev, self.y_curr, self.model.intervals, self.model.ghost_sign, self.weights,
+                self.node_mass, self.node_damping, self.node_length, self.dt, self.time_s, steps,
+                self.node_load, self.load_omega, self.wind_model, self.wind_force, self.wake_q_prev,
+                self.wake_q_curr, self.wake_omega, self.wake_lift, self.wake_eps, self.wake_coupling,
+                self.pc_table, self.pc_step, self.pc_omega, self.pt_nodes, self.pt_weights,
+                self.pt_mass, self.pt_damping, self.woodbury, self.harmonic, self.ad, self.b0, self.b1,
+                self.cd, self.dd, self.att_state, self.u_prev, self.rec_nodes, self.rec_weights,
+                self.record_every, offset, records, self.energy)
 
     def _woodbury(self) -> np.ndarray:
         """R = L^(1/2) (I + L^(1/2) G L^(1/2))^(-1) L^(1/2), G = W^T W / d (cable/_kernels.py)."""
@@ -188,12 +229,7 @@ class SpanSolver:
         """Advance `steps` steps; records (rows of outputs) go to `records[offset:]`."""
         if records is None:
             records = np.zeros((steps // self.record_every, self.rec_nodes.shape[0]))
-        self.y_prev, self.y_curr = _kernels.advance(
-            self.y_prev, self.y_curr, self.model.intervals, self.model.ghost_sign, self.weights,
-            self.node_mass, self.node_damping, self.node_length, self.dt, self.time_s, steps,
-            self.node_load, self.load_omega, self.pt_nodes, self.pt_weights, self.pt_mass,
-            self.pt_damping, self.woodbury, self.harmonic, self.ad, self.b0, self.b1, self.cd, self.dd, self.att_state, self.u_prev,
-            self.rec_nodes, self.rec_weights, self.record_every, offset, records, self.energy)
+        self.y_prev, self.y_curr = _kernels.advance(*self.kernel_arguments(steps, records, offset))
         self.steps_done += steps
         self.time_s = self.steps_done * self.dt
         return records

@@ -16,9 +16,10 @@ from cable.errors import InputError
 from .absorber_commands import register_absorber
 from .commands import register_conductors, register_modes
 from .damper_commands import register_dampers
+from .wind_commands import register_wind
 
 #: Every subcommand's registration function.
-REGISTRY = [register_conductors, register_modes, register_absorber, register_dampers]
+REGISTRY = [register_conductors, register_modes, register_absorber, register_dampers, register_wind]
 
 
 class _Parser(argparse.ArgumentParser):

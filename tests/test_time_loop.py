@@ -11,6 +11,8 @@ from cable.model import SpanModel
 from cable.solver import DistributedLoad, HarmonicForce, PointAttachment, SpanSolver
 
 from conftest import DRAKE_TENSION_N
+from wind.forcing import power_curve_forcing, wake_oscillator_forcing
+from wind.power import find_curve
 
 
 def _span(drake, length=40.0, ends="clamped", ei=None, damping=0.0, f_max=150.0, dt=None):
@@ -89,31 +91,37 @@ def _attachment(dt):
                            cd=np.array([[k, 0.0]]), dd=np.array([[-k]]))
 
 
-def _solver(drake):
+def _solver(drake, wind=None):
     model = _span(drake, length=12.0, damping=0.05)
     outputs = (np.array([[model.padded(5), model.padded(6)], [model.padded(40), model.padded(41)]]),
                np.array([[0.5, 0.5], [1.0, 0.0]]))
     load = DistributedLoad(np.sin(np.pi * model.grid.x_m / 12.0) * 0.5, 41.0)
     return SpanSolver(model, attachments=[_attachment(model.grid.dt_s)],
                       sources=[HarmonicForce(7.71, 20.0, 37.0, 0.3)], outputs=outputs, record_every=3,
-                      load=load)
+                      load=load, wind=None if wind is None else wind(model))
 
 
-def test_compiled_step_equals_numpy_twin(drake):
-    a, b = _solver(drake), _solver(drake)
+WINDS = {
+    "none": None,
+    "wake": lambda m: wake_oscillator_forcing(m.intervals + 1, 3.0, 0.02814, seed=4),
+    "power-curve": lambda m: power_curve_forcing(m.intervals + 1, find_curve("cigre"), 3.0, 0.02814),
+}
+
+
+@pytest.mark.parametrize("wind", list(WINDS))
+def test_compiled_step_equals_numpy_twin(drake, wind):
+    a, b = _solver(drake, WINDS[wind]), _solver(drake, WINDS[wind])
     steps = 600
     rec_a = a.advance(steps)
-    args = [b.y_prev, b.y_curr, b.model.intervals, b.model.ghost_sign, b.weights, b.node_mass,
-            b.node_damping, b.node_length, b.dt, 0.0, steps, b.node_load, b.load_omega, b.pt_nodes, b.pt_weights, b.pt_mass,
-            b.pt_damping, b.woodbury, b.harmonic, b.ad, b.b0, b.b1, b.cd, b.dd, b.att_state, b.u_prev,
-            b.rec_nodes, b.rec_weights, b.record_every, 0, np.zeros_like(rec_a), b.energy]
+    args = list(b.kernel_arguments(steps, np.zeros_like(rec_a), 0))
     y_prev, y_curr = _reference.advance(*args)
     scale = np.abs(a.y_curr).max()
     assert scale > 0
     assert np.max(np.abs(a.y_curr - y_curr)) < 1e-11 * scale
-    assert np.max(np.abs(rec_a - args[30])) < 1e-11 * scale
+    assert np.max(np.abs(rec_a - args[-2])) < 1e-11 * scale
     assert np.allclose(a.energy, b.energy, rtol=1e-10, atol=1e-18)
     assert np.allclose(a.att_state, b.att_state, rtol=1e-10)
+    assert np.allclose(a.wake_q_curr, b.wake_q_curr, rtol=1e-9, atol=1e-15)
 
 
 def test_energy_closes_with_attachments_and_sources(drake):

@@ -8,6 +8,8 @@ from __future__ import annotations
 
 #: Strouhal number of stranded conductors [-] (EPRI Orange Book 2009).
 STROUHAL_STRANDED = 0.185
+#: Frequency band of aeolian vibration [Hz] (EPRI Orange Book 2009; the lecture, shared/seed).
+AEOLIAN_BAND_HZ = (3.0, 150.0)
 
 
 def shedding_frequency(speed_m_s, diameter_m, strouhal=STROUHAL_STRANDED):

@@ -1,0 +1,57 @@
+"""Lock-in of an elastically supported cylinder coupled to the wake oscillator.
+
+The classical check of the wake-oscillator model (Facchinetti, de Langre & Biolley 2004, figs. 6-8):
+a one-DOF cylinder (per unit length m y'' + c y' + k y = rho U^2 D C_L0 q / 4) swept in reduced
+velocity U_r = U / (f_n D). Away from U_r ~ 1/St the response follows the shedding frequency
+St U / D with a tiny amplitude; over a band around 1/St it locks onto f_n and the amplitude rises by
+one to two orders of magnitude. The band narrows as the mass ratio m* = m / (rho D^2) grows.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ._kernels import cylinder_with_wake
+from .forcing import WakeParameters
+
+#: Time steps per natural period and simulated periods of each point of the sweep.
+STEPS_PER_PERIOD = 200
+PERIODS = 600
+
+
+def dominant_frequency(signal, dt) -> float:
+    """Frequency [Hz] from the upward zero crossings of a signal sampled every dt [s]."""
+    s = np.asarray(signal)
+    idx = np.nonzero((s[:-1] < 0) & (s[1:] >= 0))[0]
+    if len(idx) < 3:
+        return 0.0
+    t = (idx + s[idx] / (s[idx] - s[idx + 1])) * dt
+    return (len(t) - 1) / (t[-1] - t[0])
+
+
+def lock_in_sweep(reduced_velocities, mass_ratio, damping_ratio, diameter_m=0.02814, natural_hz=10.0,
+                  params=WakeParameters()) -> dict:
+    """Response frequency / f_n and amplitude / D (zero-to-peak, steady part) for each U_r."""
+    mass = mass_ratio * params.air_density * diameter_m**2
+    omega_n = 2 * math.pi * natural_hz
+    stiffness = mass * omega_n**2
+    damping = 2 * damping_ratio * mass * omega_n
+    dt = 1 / (natural_hz * STEPS_PER_PERIOD)
+    steps = PERIODS * STEPS_PER_PERIOD
+    record_every = 4
+    freq, amp = [], []
+    for ur in np.asarray(reduced_velocities, dtype=float):
+        speed = ur * natural_hz * diameter_m
+        out_y = np.zeros(steps // record_every)
+        out_q = np.zeros_like(out_y)
+        cylinder_with_wake(mass, damping, stiffness, 0.25 * params.air_density * speed**2 * diameter_m * params.cl0,
+                           2 * math.pi * params.strouhal * speed / diameter_m, params.epsilon,
+                           params.a / diameter_m, dt, steps, 0.0, 0.01, record_every, out_y, out_q)
+        tail = out_y[len(out_y) // 2:]
+        freq.append(dominant_frequency(tail, dt * record_every) / natural_hz)
+        amp.append(float(np.abs(tail).max() / diameter_m))
+    return {"reduced_velocity": np.asarray(reduced_velocities, dtype=float).tolist(),
+            "frequency_ratio": freq, "amplitude_ratio": amp, "strouhal": params.strouhal,
+            "mass_ratio": mass_ratio, "damping_ratio": damping_ratio}
