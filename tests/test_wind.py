@@ -131,3 +131,26 @@ def test_wind_commands(tmp_path):
 def test_wind_bad_input(args, flag):
     out = _cli(*args)
     assert out.returncode == 2 and out.stderr.count("\n") == 1 and flag in out.stderr
+
+
+def test_compiled_cylinder_wake_matches_scipy_ode():
+    # the same equations integrated by scipy's adaptive RK45 (continuous reference)
+    from scipy.integrate import solve_ivp
+    from wind._kernels import cylinder_with_wake
+    mass, damping, stiffness, d = 0.05, 0.03, 0.05 * (2 * math.pi * 10) ** 2, 0.02814
+    speed = 5.5 * 10 * d
+    omega, lift, eps, coupling = 2 * math.pi * 0.185 * speed / d, 0.25 * 1.225 * speed**2 * d * 0.3, 0.3, 12 / d
+    dt, steps = 1e-5, 100_000
+    out_y, out_q = np.zeros(steps // 100), np.zeros(steps // 100)
+    cylinder_with_wake(mass, damping, stiffness, lift, omega, eps, coupling, dt, steps, 0.0, 0.01, 100,
+                       out_y, out_q)
+
+    def rhs(t, s):
+        y, v, q, p = s
+        acc = (lift * q - damping * v - stiffness * y) / mass
+        return [v, acc, p, -eps * omega * (q * q - 1) * p - omega**2 * q + coupling * acc]
+
+    t = np.arange(1, steps // 100 + 1) * 100 * dt
+    ref = solve_ivp(rhs, (0, t[-1]), [0.0, 0.0, 0.01, 0.0], t_eval=t, rtol=1e-10, atol=1e-13)
+    assert np.max(np.abs(out_q - ref.y[2])) < 0.01 * np.max(np.abs(ref.y[2]))
+    assert np.max(np.abs(out_y - ref.y[0])) < 0.01 * np.max(np.abs(ref.y[0]))
