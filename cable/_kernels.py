@@ -22,12 +22,13 @@ discretisation: exact for input linear over a step):
 
 Every step also accumulates the discrete energy exchange terms, so that with the stored energy of
 `stored_energy` (span plus point masses) the balance closes to round-off:
-    energy[0] += work of the attachments on the span   sum_p G_att,p (u_p^{n+1} - u_p^{n-1}) / 2
-    energy[1] += work of the harmonic sources           the same with G_src,p, plus the distributed
-                                                        load h f_j (y_j^{n+1} - y_j^{n-1}) / 2
-    energy[2] += viscous dissipation of the span        h c sum_j (y_j^{n+1} - y_j^{n-1})^2 / (4 dt)
-    energy[3] += dissipation of the point dashpots      c_p (u_p^{n+1} - u_p^{n-1})^2 / (4 dt)
-    energy[4] += work of the wind on the span           h sum_j F_j^n (y_j^{n+1} - y_j^{n-1}) / 2
+    energy[0] += work of the harmonic sources           sum_p G_src,p (u_p^{n+1} - u_p^{n-1}) / 2, plus
+                                                        the distributed load h f_j (y_j^{n+1} - y_j^{n-1}) / 2
+    energy[1] += viscous dissipation of the span        h c sum_j (y_j^{n+1} - y_j^{n-1})^2 / (4 dt)
+    energy[2] += work of the wind on the span           h sum_j F_j^n (y_j^{n+1} - y_j^{n-1}) / 2
+    point_energy[p, 0] += work of attachment p on the span   G_att,p (u_p^{n+1} - u_p^{n-1}) / 2
+    point_energy[p, 1] += dissipation of its dashpot         c_p (u_p^{n+1} - u_p^{n-1})^2 / (4 dt)
+so stored(n) - stored(0) = energy[0] - energy[1] + energy[2] + sum_p (point_energy[p, 0] - point_energy[p, 1]).
 
 Wind (wind/_kernels.py) is a force per unit length F_j^n at each node: the lift of a wake oscillator
 (lift_j q_j^n, advanced after the span with the span's acceleration) or the power-curve force
@@ -81,7 +82,8 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
             wake_coupling, pc_table, pc_step, pc_omega,
             pt_nodes, pt_weights, pt_mass, pt_damping, woodbury, harmonic,
             ad, b0, b1, cd, dd, att_state, u_prev,
-            rec_nodes, rec_weights, record_every, record_offset, records, energy):
+            rec_nodes, rec_weights, record_every, record_offset, records, point_records, envelope,
+            energy, point_energy):
     """Advance the span `steps` leapfrog steps from (y^{n-1}, y^n) = (y_prev, y_curr), in place.
 
     Parameters
@@ -137,7 +139,12 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
         goes to row `record_offset` of `records`.
     records : (R, Q) float array
         Output buffer, one row per record.
-    energy : (5,) float array
+    point_records : (R, P) float array
+        Force of every attachment point on the span at each record [N] (attachment, source, point
+        mass and dashpot together, the mass term centred at the record step).
+    envelope : (N + 7,) or (0,) float array
+        Running maximum of |y| at each node over the records [m]; length 0 switches it off.
+    energy, point_energy : (3,) and (P, 2) float arrays
         Accumulated energy exchanges [J] (module docstring), updated in place.
     """
     g = GHOSTS
@@ -168,10 +175,10 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
     rhs_point = np.empty(n_points)
     corr = np.empty(n_points)
     new_state = np.empty(n_state)
-    work_att = 0.0
     work_src = 0.0
     dissipated = 0.0
-    dashpot = 0.0
+    total_force = np.zeros(n_points)
+    track_envelope = envelope.shape[0] > 0
     row = record_offset
     has_load = False
     for i in range(first, last):
@@ -245,9 +252,12 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
         point_values(y_next, pt_nodes, pt_weights, u_next)
         for p in range(n_points):
             du = u_next[p] - u_prev[p]
-            work_att += force[p] * du * 0.5
+            point_energy[p, 0] += force[p] * du * 0.5
             work_src += source[p] * du * 0.5
-            dashpot += pt_damping[p] * du * du / (4.0 * dt)
+            point_energy[p, 1] += pt_damping[p] * du * du / (4.0 * dt)
+            total_force[p] = (force[p] + source[p]
+                              - pt_mass[p] * (u_next[p] - 2.0 * u_curr[p] + u_prev[p]) / (dt * dt)
+                              - pt_damping[p] * du / (2.0 * dt))
         acc = 0.0
         for i in range(first, last):
             dy = y_next[i] - y_prev[i]
@@ -283,12 +293,17 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
                 for k in range(rec_nodes.shape[1]):
                     acc += rec_weights[q, k] * y_curr[rec_nodes[q, k]]
                 records[row, q] = acc
+            for p in range(n_points):
+                point_records[row, p] = total_force[p]
+            if track_envelope:
+                for i in range(first, last):
+                    value = abs(y_curr[i])
+                    if value > envelope[i]:
+                        envelope[i] = value
             row += 1
-    energy[0] += work_att
-    energy[1] += work_src
-    energy[2] += dissipated
-    energy[3] += dashpot
-    energy[4] += work_wind
+    energy[0] += work_src
+    energy[1] += dissipated
+    energy[2] += work_wind
     return y_prev, y_curr
 
 

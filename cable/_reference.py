@@ -33,9 +33,10 @@ def stiffness(y, intervals, weights):
 
 def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damping, node_length,
             dt, t0, steps, node_load, load_omega, wind_model, wind_force, wake_q_prev, wake_q_curr,
-            wake_omega, wake_lift, wake_eps, wake_coupling, pc_table, pc_step, pc_omega, pt_nodes, pt_weights, pt_mass, pt_damping, woodbury,
-            harmonic, ad, b0, b1, cd, dd, att_state, u_prev, rec_nodes, rec_weights, record_every,
-            record_offset, records, energy):
+            wake_omega, wake_lift, wake_eps, wake_coupling, pc_table, pc_step, pc_omega, pt_nodes,
+            pt_weights, pt_mass, pt_damping, woodbury, harmonic, ad, b0, b1, cd, dd, att_state, u_prev,
+            rec_nodes, rec_weights, record_every, record_offset, records, point_records, envelope,
+            energy, point_energy):
     """NumPy version of `_kernels.advance` (same arguments, same in-place updates)."""
     g = GHOSTS
     inner = slice(g + 1, g + intervals)
@@ -76,12 +77,14 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
         np.add.at(y_next, pt_nodes, -pt_weights * corr[:, None] / d)
         u_next = np.sum(pt_weights * y_next[pt_nodes], axis=1)
         du = u_next - u_prev
-        energy[0] += np.sum(force * du) * 0.5
-        energy[1] += np.sum(source * du) * 0.5 + 0.5 * node_length * np.sin(load_omega * t) * np.sum(
+        point_energy[:, 0] += force * du * 0.5
+        point_energy[:, 1] += pt_damping * du**2 / (4 * dt)
+        energy[0] += np.sum(source * du) * 0.5 + 0.5 * node_length * np.sin(load_omega * t) * np.sum(
             node_load[inner] * (y_next[inner] - y_prev[inner]))
-        energy[2] += node_damping * np.sum((y_next[inner] - y_prev[inner]) ** 2) / (4 * dt)
-        energy[3] += np.sum(pt_damping * du**2) / (4 * dt)
-        energy[4] += 0.5 * node_length * np.sum(wind * (y_next[inner] - y_prev[inner]))
+        energy[1] += node_damping * np.sum((y_next[inner] - y_prev[inner]) ** 2) / (4 * dt)
+        energy[2] += 0.5 * node_length * np.sum(wind * (y_next[inner] - y_prev[inner]))
+        total_force = (force + source - pt_mass * (u_next - 2 * u_curr + u_prev) / dt**2
+                       - pt_damping * du / (2 * dt))
         if wind_model == WIND_WAKE:
             accel = (y_next[inner] - 2 * y_curr[inner] + y_prev[inner]) / dt**2
             om = wake_omega[inner]
@@ -96,5 +99,8 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
         if (step + 1) % record_every == 0:
             fill_ghosts(y_curr, intervals, ghost_sign)
             records[row] = np.sum(rec_weights * y_curr[rec_nodes], axis=1)
+            point_records[row] = total_force
+            if len(envelope):
+                envelope[inner] = np.maximum(envelope[inner], np.abs(y_curr[inner]))
             row += 1
     return y_prev, y_curr

@@ -104,7 +104,7 @@ class SpanSolver:
     """
 
     def __init__(self, model: SpanModel, attachments=(), sources=(), outputs=None, record_every=1,
-                 load: DistributedLoad | None = None, wind=None):
+                 load: DistributedLoad | None = None, wind=None, track_envelope=False):
         self.model = model
         self.record_every = int(record_every)
         if self.record_every < 1:
@@ -143,7 +143,9 @@ class SpanSolver:
         self.y_curr = np.zeros(size)
         self.att_state = np.zeros(self.ad.shape[0])
         self.u_prev = np.zeros(self.n_points)
-        self.energy = np.zeros(5)
+        self.energy = np.zeros(3)
+        self.point_energy = np.zeros((self.n_points, 2))
+        self.envelope = np.zeros(size if track_envelope else 0)
         self.time_s = 0.0
         self.steps_done = 0
         if outputs is None:
@@ -179,8 +181,10 @@ class SpanSolver:
         self.pc_table = np.asarray(wind.pc_table, dtype=float)
         self.pc_step, self.pc_omega = float(wind.pc_step), float(wind.pc_omega)
 
-    def kernel_arguments(self, steps, records, offset):
+    def kernel_arguments(self, steps, records, offset, point_records=None):
         """The argument list of `_kernels.advance` (and of its NumPy twin) for `steps` steps."""
+        if point_records is None:
+            point_records = np.zeros((records.shape[0], self.n_points))
         return (self.y_prev, self.y_curr, self.model.intervals, self.model.ghost_sign, self.weights,
                 self.node_mass, self.node_damping, self.node_length, self.dt, self.time_s, steps,
                 self.node_load, self.load_omega, self.wind_model, self.wind_force, self.wake_q_prev,
@@ -188,7 +192,8 @@ class SpanSolver:
                 self.pc_table, self.pc_step, self.pc_omega, self.pt_nodes, self.pt_weights,
                 self.pt_mass, self.pt_damping, self.woodbury, self.harmonic, self.ad, self.b0, self.b1,
                 self.cd, self.dd, self.att_state, self.u_prev, self.rec_nodes, self.rec_weights,
-                self.record_every, offset, records, self.energy)
+                self.record_every, offset, records, point_records, self.envelope, self.energy,
+                self.point_energy)
 
     def _woodbury(self) -> np.ndarray:
         """R = L^(1/2) (I + L^(1/2) G L^(1/2))^(-1) L^(1/2), G = W^T W / d (cable/_kernels.py)."""
@@ -225,11 +230,14 @@ class SpanSolver:
         self.y_prev[inner] = y0[1:-1] - self.dt * v0[1:-1] + 0.5 * self.dt**2 * accel
         _kernels.point_values(self.y_prev, self.pt_nodes, self.pt_weights, self.u_prev)
 
-    def advance(self, steps: int, records: np.ndarray | None = None, offset: int = 0):
-        """Advance `steps` steps; records (rows of outputs) go to `records[offset:]`."""
+    def advance(self, steps: int, records: np.ndarray | None = None, offset: int = 0,
+                point_records: np.ndarray | None = None):
+        """Advance `steps` steps; records (rows of outputs) go to `records[offset:]`, the point
+        forces to `point_records[offset:]`."""
         if records is None:
             records = np.zeros((steps // self.record_every, self.rec_nodes.shape[0]))
-        self.y_prev, self.y_curr = _kernels.advance(*self.kernel_arguments(steps, records, offset))
+        self.y_prev, self.y_curr = _kernels.advance(
+            *self.kernel_arguments(steps, records, offset, point_records))
         self.steps_done += steps
         self.time_s = self.steps_done * self.dt
         return records

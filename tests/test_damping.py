@@ -35,7 +35,7 @@ def test_time_domain_dissipation_equals_power_law_at_reference(drake):
     solver.set_initial(amplitude * shapes[:, n])
     periods = 20
     solver.advance(int(round(periods / freqs[n] / grid.dt_s)))
-    measured = solver.energy[2] / solver.time_s
+    measured = solver.energy[1] / solver.time_s
     # viscous damping: power ~ y^2 decays as exp(-c t / m); average over the window
     decay = c / drake.mass_kg_per_m * solver.time_s
     expected = (damping.power_per_length(amplitude, freqs[n], DRAKE_TENSION_N, drake) * length

@@ -113,27 +113,30 @@ def test_compiled_step_equals_numpy_twin(drake, wind):
     a, b = _solver(drake, WINDS[wind]), _solver(drake, WINDS[wind])
     steps = 600
     rec_a = a.advance(steps)
-    args = list(b.kernel_arguments(steps, np.zeros_like(rec_a), 0))
+    rec_b = np.zeros_like(rec_a)
+    args = list(b.kernel_arguments(steps, rec_b, 0))
     y_prev, y_curr = _reference.advance(*args)
     scale = np.abs(a.y_curr).max()
     assert scale > 0
     assert np.max(np.abs(a.y_curr - y_curr)) < 1e-11 * scale
-    assert np.max(np.abs(rec_a - args[-2])) < 1e-11 * scale
+    assert np.max(np.abs(rec_a - rec_b)) < 1e-11 * scale
     assert np.allclose(a.energy, b.energy, rtol=1e-10, atol=1e-18)
+    assert np.allclose(a.point_energy, b.point_energy, rtol=1e-10, atol=1e-18)
     assert np.allclose(a.att_state, b.att_state, rtol=1e-10)
     assert np.allclose(a.wake_q_curr, b.wake_q_curr, rtol=1e-9, atol=1e-15)
 
 
-def test_energy_closes_with_attachments_and_sources(drake):
-    solver = _solver(drake)
+@pytest.mark.parametrize("wind", list(WINDS))
+def test_energy_closes_with_attachments_sources_and_wind(drake, wind):
+    solver = _solver(drake, WINDS[wind])
     solver.advance(5)
-    e0, w0 = solver.stored_energy(), solver.energy.copy()
+    e0, w0, p0 = solver.stored_energy(), solver.energy.copy(), solver.point_energy.copy()
     solver.advance(20_000)
     change = solver.stored_energy() - e0
-    exchange = solver.energy - w0
-    # span + point mass: change = work(attachment) + work(source) - span damping - point dashpot
-    balance = exchange[0] + exchange[1] - exchange[2] - exchange[3]
-    assert exchange[1] > 0 and exchange[2] > 0 and exchange[3] > 0
+    exchange, points = solver.energy - w0, solver.point_energy - p0
+    # span + point masses: change = sources - span damping + wind + attachments - point dashpots
+    balance = exchange[0] - exchange[1] + exchange[2] + np.sum(points[:, 0] - points[:, 1])
+    assert exchange[1] > 0 and points[0, 1] > 0
     assert change == pytest.approx(balance, rel=1e-8, abs=1e-9 * exchange[1])
 
 
