@@ -16,10 +16,12 @@ from cable.errors import InputError
 from .absorber_commands import register_absorber
 from .commands import register_conductors, register_modes
 from .damper_commands import register_dampers
+from .run_commands import register_run
 from .wind_commands import register_wind
 
 #: Every subcommand's registration function.
-REGISTRY = [register_conductors, register_modes, register_absorber, register_dampers, register_wind]
+REGISTRY = [register_run, register_modes, register_conductors, register_dampers, register_absorber,
+            register_wind]
 
 
 class _Parser(argparse.ArgumentParser):

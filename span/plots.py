@@ -101,3 +101,22 @@ def plot_lock_in(path, results):
     bottom.set(xlabel="reduced velocity U / (f_n D)", ylabel="amplitude / D (zero-to-peak)")
     top.legend(fontsize=8)
     _save(fig, path)
+
+
+def plot_run(path, time, strains, x_m, envelope, title):
+    """Clamp strain against time, its amplitude spectrum, and the displacement envelope."""
+    fig, (a, b, c) = plt.subplots(3, 1, figsize=(8, 9))
+    dt = float(time[1] - time[0])
+    for end, s in strains.items():
+        a.plot(time, s, lw=0.6, label=f"clamp {end}")
+        tail = s[len(s) // 2:] - np.mean(s[len(s) // 2:])
+        spec = np.abs(np.fft.rfft(tail * np.hanning(len(tail)))) * 2 / max(len(tail), 1) * 2
+        b.plot(np.fft.rfftfreq(len(tail), dt), spec, lw=0.8, label=f"clamp {end}")
+    a.set(xlabel="time (s)", ylabel="strain at the clamp (microstrain)", title=title)
+    a.legend(fontsize=8)
+    b.set(xlabel="frequency (Hz)", ylabel="amplitude (microstrain)", title="spectrum of the second half")
+    b.set_xlim(0, min(200, 0.5 / dt))
+    c.plot(x_m, 1e3 * envelope, lw=0.6)
+    c.set(xlabel="x (m)", ylabel="max |y| (mm)", title="displacement envelope")
+    fig.tight_layout()
+    _save(fig, path)

@@ -7,6 +7,7 @@ Each section maps one-to-one onto a dataclass constructor:
                                           catenary_parameter_m (H/w); ends
     [simulation]    -> SimulationSpec     duration_s, max_frequency_hz, dx_m, dt_s, seed
     [self_damping]  -> cable.damping.SelfDamping
+    [[dampers]], [wind], [output]  -> span/sections.py
 
 Unknown sections and keys are errors. Every problem found is reported, each with its key path, in
 one `InputError` line.
@@ -16,6 +17,8 @@ from __future__ import annotations
 
 import math
 import tomllib
+
+import tomli_w
 from dataclasses import dataclass, field, fields
 from pathlib import Path
 
@@ -26,6 +29,9 @@ from cable.grid import choose_grid
 from cable.model import ENDS, SpanModel
 from wind.shedding import STROUHAL_STRANDED, shedding_frequency
 
+from .problems import Problems
+from .sections import DamperSpec, OutputSpec, WindSpec, parse_dampers, parse_output, parse_wind
+
 #: Standard gravity [m/s^2] for the catenary parameter H / w = T / (m g).
 GRAVITY = 9.80665
 #: Wind speed [m/s] whose Strouhal frequency is the default self-damping reference when no wind is set.
@@ -35,49 +41,6 @@ MIN_SPAN_M = 10.0
 
 INLINE_CONDUCTOR_KEYS = ("diameter_m", "mass_kg_per_m", "rts_n", "ei_min_nm2", "ei_max_nm2",
                          "outer_wire_diameter_m", "outer_modulus_pa", "layer_count")
-
-
-class Problems:
-    """Collects validation problems, each prefixed with its key path."""
-
-    def __init__(self):
-        self.items: list[str] = []
-
-    def add(self, path: str, message: str):
-        self.items.append(f"{path}: {message}")
-
-    def number(self, table: dict, section: str, key: str, *, required=False, default=None,
-               minimum=None, exclusive=True, maximum=None, integer=False):
-        """Read a number, recording a problem (and returning None) if it is missing or out of range."""
-        path = f"{section}.{key}"
-        if key not in table:
-            if required:
-                self.add(path, "missing (a number is required)")
-            return default
-        value = table[key]
-        kind = "a whole number" if integer else "a number"
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or (integer and not isinstance(value, int)):
-            self.add(path, f"must be {kind}, got {value!r}")
-            return None
-        if not math.isfinite(value):
-            self.add(path, f"must be finite, got {value!r}")
-            return None
-        if minimum is not None and (value <= minimum if exclusive else value < minimum):
-            self.add(path, f"must be {'>' if exclusive else '>='} {minimum:g}, got {value!r}")
-            return None
-        if maximum is not None and value > maximum:
-            self.add(path, f"must be <= {maximum:g}, got {value!r}")
-            return None
-        return int(value) if integer else float(value)
-
-    def unknown(self, table: dict, section: str, allowed):
-        for key in table:
-            if key not in allowed:
-                self.add(f"{section}.{key}", f"unknown key; allowed: {', '.join(allowed)}")
-
-    def raise_if_any(self):
-        if self.items:
-            raise InputError("; ".join(self.items))
 
 
 @dataclass(frozen=True)
@@ -120,11 +83,17 @@ class Scenario:
     span: SpanSpec
     simulation: SimulationSpec = field(default_factory=SimulationSpec)
     self_damping: SelfDamping = field(default_factory=SelfDamping)
+    dampers: tuple[DamperSpec, ...] = ()
+    wind: WindSpec = field(default_factory=WindSpec)
+    output: OutputSpec = field(default_factory=OutputSpec)
     text: str = ""
 
     def reference_frequency_hz(self) -> float:
-        """Default self-damping reference frequency: Strouhal at REFERENCE_WIND_M_S [Hz]."""
-        return shedding_frequency(REFERENCE_WIND_M_S, self.conductor.conductor.diameter_m, STROUHAL_STRANDED)
+        """Default self-damping reference frequency [Hz]: Strouhal at the wind speed, or at
+        REFERENCE_WIND_M_S without wind."""
+        speed = self.wind.speed_m_s if self.wind.active else REFERENCE_WIND_M_S
+        strouhal = self.wind.strouhal if self.wind.active else STROUHAL_STRANDED
+        return shedding_frequency(speed, self.conductor.conductor.diameter_m, strouhal)
 
     def build_model(self) -> SpanModel:
         """The finite-difference span model (grid chosen or checked, cable/grid.py)."""
@@ -250,7 +219,7 @@ def _self_damping(table, problems) -> SelfDamping | None:
         return None
 
 
-SECTIONS = ("conductor", "span", "simulation", "self_damping")
+SECTIONS = ("conductor", "span", "simulation", "self_damping", "dampers", "wind", "output")
 
 
 def scenario_from_dict(data: dict, text: str = "") -> Scenario:
@@ -267,19 +236,81 @@ def scenario_from_dict(data: dict, text: str = "") -> Scenario:
     simulation = _simulation(sim_table, problems) if sim_table is not None else SimulationSpec()
     damping_table = _section(data, "self_damping", problems, required=False)
     damping = _self_damping(damping_table, problems) if damping_table is not None else SelfDamping()
+    length = span.length_m if span else None
+    dampers = parse_dampers(data.get("dampers", []), problems, length)
+    wind_table = _section(data, "wind", problems, required=False)
+    wind = parse_wind(wind_table, problems) if wind_table is not None else WindSpec()
+    output_table = _section(data, "output", problems, required=False)
+    output = parse_output(output_table, problems) if output_table is not None else OutputSpec()
+    if output and output.probes_m and length is not None:
+        for k, x in enumerate(output.probes_m):
+            if not 0 <= x <= length:
+                problems.add(f"output.probes_m.{k}", f"{x:g} m is off the span [0, {length:g}] m")
     problems.raise_if_any()
-    return Scenario(conductor=conductor, span=span, simulation=simulation, self_damping=damping, text=text)
+    return Scenario(conductor=conductor, span=span, simulation=simulation, self_damping=damping,
+                    dampers=tuple(dampers), wind=wind, output=output, text=text)
 
 
-def load_scenario(path) -> Scenario:
-    """Read and validate a scenario file."""
+def set_key(data: dict, key_path: str, value):
+    """Set a dotted key path ("wind.speed_m_s", "dampers.0.distance_m") in a parsed scenario.
+
+    Tables along the path are created if missing; list items are addressed by index and must exist.
+    """
+    parts = key_path.split(".")
+    node = data
+    for depth, part in enumerate(parts):
+        last = depth == len(parts) - 1
+        where = ".".join(parts[:depth + 1])
+        if isinstance(node, list):
+            if not part.isdigit() or int(part) >= len(node):
+                raise InputError(f"{where}: no item {part} (the list has {len(node)})")
+            if last:
+                node[int(part)] = value
+            else:
+                node = node[int(part)]
+        elif isinstance(node, dict):
+            if last:
+                node[part] = value
+            else:
+                node = node.setdefault(part, {})
+        else:
+            raise InputError(f"{where}: {'.'.join(parts[:depth])} is a value, not a table or list")
+    return data
+
+
+def parse_setting(text: str) -> tuple[str, object]:
+    """KEY=VALUE of --set, VALUE read as a TOML value (a bare word is a string)."""
+    if "=" not in text:
+        raise InputError(f"--set: {text!r} is not KEY=VALUE")
+    key, raw = (part.strip() for part in text.split("=", 1))
+    try:
+        value = tomllib.loads(f"v = {raw}")["v"]
+    except tomllib.TOMLDecodeError:
+        value = raw
+    return key, value
+
+
+def read_scenario_data(path) -> dict:
+    """Parse a scenario file into a dict (TOML errors reported with the file name)."""
     path = Path(path)
     try:
         text = path.read_text(encoding="utf-8")
     except OSError as error:
         raise InputError(f"{path}: cannot read ({error.strerror})") from None
+    except UnicodeDecodeError:
+        raise InputError(f"{path}: not a text file") from None
     try:
-        data = tomllib.loads(text)
+        return tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:
         raise InputError(f"{path}: not valid TOML ({error})") from None
-    return scenario_from_dict(data, text)
+
+
+def load_scenario(path, settings=()) -> Scenario:
+    """Read, apply --set KEY=VALUE settings, and validate a scenario file.
+
+    The scenario's `text` is the TOML as run (after the settings).
+    """
+    data = read_scenario_data(path)
+    for setting in settings:
+        set_key(data, *parse_setting(setting))
+    return scenario_from_dict(data, tomli_w.dumps(data))
