@@ -148,8 +148,8 @@ def run_scenario(scenario: Scenario, output_path, progress: bool | None = None) 
     stats = _Stats(CLAMPS, scenario.simulation.duration_s / 2, dt * setup.record_every)
     stored0 = solver.stored_energy()
     show = sys.stderr.isatty() if progress is None else progress
-    bar = tqdm(total=round(steps_total * dt, 3), unit="sim s", disable=not show, file=sys.stderr,
-               bar_format="{l_bar}{bar}| {n:.1f}/{total:.1f} sim s [{elapsed}<{remaining}, {postfix}]")
+    bar = tqdm(total=steps_total, unit="sim s", unit_scale=dt, disable=not show, file=sys.stderr,
+               bar_format="{l_bar}{bar}| {n:.1f}/{total:.1f} sim s [{elapsed}<{remaining}{postfix}]")
     wall0 = time.perf_counter()
     half_energy = None
     try:
@@ -173,7 +173,7 @@ def run_scenario(scenario: Scenario, output_path, progress: bool | None = None) 
                 half_energy = (energy, damper_energy)
             recorder.write_chunk(t, series, energy, damper_energy,
                                  solver.envelope[3:3 + model.intervals + 1] if solver.envelope.size else None)
-            bar.update(round(steps * dt, 6))
+            bar.update(steps)
             bar.set_postfix_str(f"{solver.time_s / max(time.perf_counter() - wall0, 1e-9):.1f}x real time")
     except BlowUp as error:
         bar.close()
