@@ -40,6 +40,14 @@ class Problems:
             return None
         return int(value) if integer else float(value)
 
+    def error(self, section: str, error: Exception):
+        """Record an InputError from a constructor; its message already names a key unless it is bare."""
+        text = str(error)
+        if text.startswith(f"{section}.") or text.startswith(f"{section}:"):
+            self.items.append(text)
+        else:
+            self.add(section, text)
+
     def unknown(self, table: dict, section: str, allowed):
         for key in table:
             if key not in allowed:
@@ -47,4 +55,5 @@ class Problems:
 
     def raise_if_any(self):
         if self.items:
-            raise InputError("; ".join(self.items))
+            text = "; ".join(self.items)
+            raise InputError(text.replace("\r", "\\r").replace("\n", "\\n"))

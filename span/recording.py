@@ -14,9 +14,11 @@ Layout (units in each dataset's `units` attribute; time is a dimension scale of 
     /energy/time, wind_input, self_damping, damper_dissipation, stored     J, cumulative, per chunk
     /envelope               m            max |y| per node so far; attrs x_m
 
-Writing goes to `<target>.partial` beside the target; every chunk is flushed, so a killed run leaves
-that file readable with complete = false. `finish()` marks it complete and renames it onto the
-target, so a failed run never clobbers an existing result.
+Writing goes to `<target>.partial` beside the target, in HDF5's single-writer / multiple-reader
+(SWMR) mode with every chunk flushed: the file on disk is consistent at every moment, so a run killed
+even with SIGKILL leaves it readable, with every flushed chunk and complete = false. `finish()`
+marks it complete and renames it onto the target, so a failed run never clobbers an existing
+result. (SWMR forbids new attributes, so the closing attributes are set after reopening.)
 """
 
 from __future__ import annotations
@@ -59,7 +61,7 @@ class Recorder:
         self.path = partial_path(self.target)
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
-            self.file = h5py.File(self.path, "w")
+            self.file = h5py.File(self.path, "w", libver="latest")
         except OSError as error:
             raise InputError(f"output.path: cannot write {self.path} ({error})") from None
         f = self.file
@@ -102,6 +104,9 @@ class Recorder:
             self.damper_energy[name] = ds
         self.envelope = f.create_dataset("envelope", data=np.zeros(len(x_m)))
         self.envelope.attrs.update({"units": "m", "x_m": np.asarray(x_m, dtype=float)})
+        f.attrs["incomplete_reason"] = "the run has not finished"
+        f.attrs["summary"] = ""
+        f.swmr_mode = True
 
     def _series(self, name, units, chunk):
         ds = self.file.create_dataset(name, (0,), dtype="f8", maxshape=(None,), chunks=chunk, **COMPRESSION)
@@ -130,15 +135,16 @@ class Recorder:
             self.envelope[:] = envelope
         self.file.flush()
 
-    def close_incomplete(self, reason: str):
-        """Flush and close with complete = false (the partial file stays, with the reason)."""
-        self.file.attrs["complete"] = False
-        self.file.attrs["incomplete_reason"] = reason
+    def _close_with(self, **attrs):
         self.file.close()
+        with h5py.File(self.path, "r+") as f:
+            f.attrs.update(attrs)
+
+    def close_incomplete(self, reason: str):
+        """Close with complete = false and the reason (the partial file stays)."""
+        self._close_with(complete=False, incomplete_reason=reason)
 
     def finish(self, summary_json: str):
         """Mark complete, close, and move the file onto the target."""
-        self.file.attrs["summary"] = summary_json
-        self.file.attrs["complete"] = True
-        self.file.close()
+        self._close_with(complete=True, incomplete_reason="", summary=summary_json)
         os.replace(self.path, self.target)

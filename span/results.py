@@ -12,15 +12,27 @@ from cable.errors import InputError
 FORMAT = "stockbridge span run 1"
 
 
+def read_hdf5(path) -> h5py.File:
+    """Open an HDF5 file read-only. The partial file of a killed run still has its writer flag set
+    ("already open for write"): only then is it reopened as an SWMR reader (SWMR reads retry on
+    damaged metadata, so they are not used on files that fail for other reasons)."""
+    try:
+        return h5py.File(path, "r")
+    except OSError as error:
+        if "already open for write" in str(error):
+            try:
+                return h5py.File(path, "r", swmr=True)
+            except OSError as swmr_error:
+                error = swmr_error
+        raise InputError(f"{path}: not a readable HDF5 file ({str(error).splitlines()[0]})") from None
+
+
 def open_result(path, allow_incomplete: bool = True, command: str = "stockbridge") -> h5py.File:
     """Open a run file read-only; refuse foreign or corrupt files, warn on incomplete ones."""
     path = Path(path)
     if not path.exists():
         raise InputError(f"{path}: no such file")
-    try:
-        handle = h5py.File(path, "r")
-    except OSError as error:
-        raise InputError(f"{path}: not a readable HDF5 file ({error})") from None
+    handle = read_hdf5(path)
     try:
         if handle.attrs.get("format") != FORMAT or "time" not in handle or "clamps" not in handle:
             raise InputError(f"{path}: not a stockbridge run file (no format '{FORMAT}' with /time and /clamps)")

@@ -12,9 +12,12 @@ progress bar and check the solution. Strain outputs are linear functionals of th
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
+import signal
 import sys
+import threading
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -43,6 +46,21 @@ SPECTRUM_SAMPLES = 1 << 15
 
 class BlowUp(RuntimeError):
     """The solution stopped being finite or physical."""
+
+
+@contextlib.contextmanager
+def _deferred_interrupt():
+    """Turn SIGINT into a flag checked between chunks (a signal inside the compiled loop would
+    otherwise surface as a SystemError from the dispatcher). Outside the main thread: no change."""
+    flag = threading.Event()
+    if threading.current_thread() is not threading.main_thread():
+        yield flag
+        return
+    previous = signal.signal(signal.SIGINT, lambda signum, frame: flag.set())
+    try:
+        yield flag
+    finally:
+        signal.signal(signal.SIGINT, previous)
 
 
 @dataclass
@@ -137,11 +155,9 @@ def run_scenario(scenario: Scenario, output_path, progress: bool | None = None) 
     setup = build_run(scenario)
     solver = setup.solver
     model = solver.model
-    cond = scenario.conductor.conductor
     dt = model.grid.dt_s
     steps_total = int(round(scenario.simulation.duration_s / dt))
     rows_per_chunk = max(1, int(round(scenario.output.chunk_s / (dt * setup.record_every))))
-    steps_per_chunk = rows_per_chunk * setup.record_every
     damper_names = [d.name for d in scenario.dampers]
     recorder = Recorder(output_path, scenario.text, CLAMPS, damper_names, setup.probe_positions,
                         model.grid.x_m, rows_per_chunk)
@@ -151,30 +167,11 @@ def run_scenario(scenario: Scenario, output_path, progress: bool | None = None) 
     bar = tqdm(total=steps_total, unit="sim s", unit_scale=dt, disable=not show, file=sys.stderr,
                bar_format="{l_bar}{bar}| {n:.1f}/{total:.1f} sim s [{elapsed}<{remaining}{postfix}]")
     wall0 = time.perf_counter()
-    half_energy = None
+    halves = []
     try:
-        done = 0
-        while done < steps_total:
-            steps = min(steps_per_chunk, steps_total - done)
-            steps -= steps % setup.record_every
-            if steps == 0:
-                break
-            rows = steps // setup.record_every
-            records = np.zeros((rows, solver.rec_nodes.shape[0]))
-            forces = np.zeros((rows, solver.n_points))
-            t = solver.time_s + dt * setup.record_every * np.arange(1, rows + 1)
-            solver.advance(steps, records, 0, forces)
-            done += steps
-            _check(solver, cond.diameter_m)
-            series = _series(setup, records, forces, damper_names)
-            stats.add(t, series)
-            energy, damper_energy = _energies(solver, damper_names)
-            if half_energy is None and solver.time_s >= scenario.simulation.duration_s / 2:
-                half_energy = (energy, damper_energy)
-            recorder.write_chunk(t, series, energy, damper_energy,
-                                 solver.envelope[3:3 + model.intervals + 1] if solver.envelope.size else None)
-            bar.update(steps)
-            bar.set_postfix_str(f"{solver.time_s / max(time.perf_counter() - wall0, 1e-9):.1f}x real time")
+        with _deferred_interrupt() as interrupted:
+            _advance_chunks(setup, recorder, stats, bar, steps_total, rows_per_chunk * setup.record_every,
+                            damper_names, interrupted, halves)
     except BlowUp as error:
         bar.close()
         recorder.close_incomplete(str(error))
@@ -182,13 +179,54 @@ def run_scenario(scenario: Scenario, output_path, progress: bool | None = None) 
     except KeyboardInterrupt:
         bar.close()
         recorder.close_incomplete(f"interrupted at t = {solver.time_s:.3f} s")
+        print(f"stockbridge run: interrupted at t = {solver.time_s:.3f} s; partial results in {recorder.path}",
+              file=sys.stderr)
         raise
     bar.close()
     wall = time.perf_counter() - wall0
     energy, damper_energy = _energies(solver, damper_names)
-    summary = _summary(setup, stats, energy, damper_energy, half_energy, stored0, wall, output_path)
+    summary = _summary(setup, stats, energy, damper_energy, halves[0] if halves else None, stored0, wall,
+                       output_path)
     recorder.finish(json.dumps(summary))
     return summary
+
+
+def _advance_chunks(setup, recorder, stats, bar, steps_total, steps_per_chunk, damper_names, interrupted,
+                    halves):
+    """The chunk loop: advance, check, write, report progress; stop on a deferred SIGINT.
+
+    `halves` receives the cumulative energies at the first chunk end past half the duration.
+    """
+    solver = setup.solver
+    dt = solver.model.grid.dt_s
+    nodes = solver.model.intervals + 1
+    half_time = setup.scenario.simulation.duration_s / 2
+    diameter = setup.scenario.conductor.conductor.diameter_m
+    wall0 = time.perf_counter()
+    done = 0
+    while done < steps_total:
+        if interrupted.is_set():
+            raise KeyboardInterrupt
+        steps = min(steps_per_chunk, steps_total - done)
+        steps -= steps % setup.record_every
+        if steps == 0:
+            break
+        rows = steps // setup.record_every
+        records = np.zeros((rows, solver.rec_nodes.shape[0]))
+        forces = np.zeros((rows, solver.n_points))
+        t = solver.time_s + dt * setup.record_every * np.arange(1, rows + 1)
+        solver.advance(steps, records, 0, forces)
+        done += steps
+        _check(solver, diameter)
+        series = _series(setup, records, forces, damper_names)
+        stats.add(t, series)
+        energy, damper_energy = _energies(solver, damper_names)
+        if not halves and solver.time_s >= half_time:
+            halves.append((energy, damper_energy))
+        recorder.write_chunk(t, series, energy, damper_energy,
+                             solver.envelope[3:3 + nodes] if solver.envelope.size else None)
+        bar.update(steps)
+        bar.set_postfix_str(f", {solver.time_s / max(time.perf_counter() - wall0, 1e-9):.1f}x real time")
 
 
 def _series(setup: RunSetup, records, forces, damper_names) -> dict:
@@ -269,3 +307,4 @@ def _summary(setup, stats, energy, damper_energy, half_energy, stored0, wall, ou
                      "damper_dissipation": energy["damper_dissipation"], "stored_change": change,
                      "relative_residual": (change - exchange) / scale},
     }
+

@@ -162,7 +162,7 @@ def _conductor(table, problems) -> ConductorSpec | None:
             problems.add("conductor.name", "missing (a catalogue name, or inline values)")
             return None
     except (InputError, TypeError) as error:
-        problems.add("conductor", str(error))
+        problems.error("conductor", error)
         return None
     if choice is None:
         return None
@@ -214,8 +214,8 @@ def _self_damping(table, problems) -> SelfDamping | None:
     problems.unknown(table, "self_damping", [f.name for f in fields(SelfDamping)])
     try:
         return SelfDamping(**table)
-    except InputError as error:
-        problems.add("self_damping", str(error).removeprefix("self_damping."))
+    except (InputError, TypeError) as error:
+        problems.error("self_damping", error)
         return None
 
 
