@@ -120,3 +120,23 @@ def plot_run(path, time, strains, x_m, envelope, title):
     c.set(xlabel="x (m)", ylabel="max |y| (mm)", title="displacement envelope")
     fig.tight_layout()
     _save(fig, path)
+
+
+def plot_fatigue(path, curve, operating, endurance_mpa):
+    """Rainflow histogram of the stress amplitudes, and stress against cycles with the S-N curve."""
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.5))
+    for label, (stress, yearly_counts) in operating.items():
+        if len(stress):
+            a.hist(stress, bins=20, weights=yearly_counts, histtype="step", label=label)
+            order = np.argsort(stress)[::-1]
+            b.loglog(np.cumsum(yearly_counts[order]), stress[order], ".", ms=3, label=label)
+    n = np.logspace(4, 10, 400)
+    b.loglog(n, curve.stress_mpa(n), "k-", label=curve.name)
+    b.axhline(endurance_mpa, color="grey", ls="--", label=f"EPRI endurance {endurance_mpa:g} MPa")
+    a.set(xlabel="stress amplitude (MPa, zero-to-peak)", ylabel="cycles per year", title="rainflow histogram")
+    b.set(xlabel="cycles (per year at or above the stress)", ylabel="stress amplitude (MPa)",
+          title="operating points and S-N curve")
+    a.legend(fontsize=7)
+    b.legend(fontsize=7)
+    fig.tight_layout()
+    _save(fig, path)
