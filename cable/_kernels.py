@@ -31,8 +31,8 @@ Every step also accumulates the discrete energy exchange terms, so that with the
 so stored(n) - stored(0) = energy[0] - energy[1] + energy[2] + sum_p (point_energy[p, 0] - point_energy[p, 1]).
 
 Wind (wind/_kernels.py) is a force per unit length F_j^n at each node: the lift of a wake oscillator
-(lift_j q_j^n, advanced after the span with the span's acceleration) or the power-curve force
-c(a_j) v_j with the backward velocity v_j = (y_j^n - y_j^{n-1}) / dt.
+(lift_j q_j^n, advanced after the span with the span's acceleration) or the power-curve force on the
+motion at the Strouhal frequency (wind/_kernels.py: demodulated phasor, c(|A|) times its velocity).
 """
 
 from __future__ import annotations
@@ -78,8 +78,8 @@ def point_values(y, nodes, weights, out):
       fastmath={"reassoc", "contract", "nsz", "arcp"})
 def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damping, node_length,
             dt, t0, steps, node_load, load_omega,
-            wind_model, wind_force, wake_q_prev, wake_q_curr, wake_omega, wake_lift, wake_eps,
-            wake_coupling, pc_table, pc_step, pc_omega,
+            wind_model, wind_force, wind_state_a, wind_state_b, wake_omega, wake_lift, wake_eps,
+            wake_coupling, pc_table, pc_step, pc_omega, pc_alpha,
             pt_nodes, pt_weights, pt_mass, pt_damping, woodbury, harmonic,
             ad, b0, b1, cd, dd, att_state, u_prev,
             rec_nodes, rec_weights, record_every, record_offset, records, point_records, envelope,
@@ -110,15 +110,17 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
         WIND_NONE, WIND_WAKE or WIND_POWER_CURVE.
     wind_force : (N + 7,) float array
         Scratch: the wind force per unit length of the current step [N/m].
-    wake_q_prev, wake_q_curr : (N + 7,) float arrays
-        Wake variables at the two latest levels, updated in place.
+    wind_state_a, wind_state_b : (N + 7,) float arrays
+        Per-node wind state, updated in place: the wake variable at the two latest levels (wake
+        oscillator), or the real and imaginary part of the demodulated displacement phasor at the
+        Strouhal frequency (power curve).
     wake_omega, wake_lift : (N + 7,) float arrays
         Omega = 2 pi St U / D [rad/s] and rho U^2 D C_L0 / 4 [N/m] at each node.
     wake_eps, wake_coupling : float
         eps [-] and A / D [1/m] of the wake oscillator.
-    pc_table, pc_step, pc_omega : float array, float, float
-        Power-curve coefficient c(k pc_step) [N s/m^2], its amplitude step [m], and the vibration
-        angular frequency used to estimate the local amplitude [rad/s].
+    pc_table, pc_step, pc_omega, pc_alpha : float array, float, float, float
+        Power-curve coefficient c(k pc_step) [N s/m^2], its amplitude step [m], the Strouhal angular
+        frequency [rad/s], and the per-step weight dt / tau of the phasor's low-pass filter.
     pt_nodes, pt_weights : (P, 4) arrays
         Padded node indices and interpolation weights of the attachment points.
     pt_mass, pt_damping : (P,) float arrays
@@ -164,7 +166,7 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
     first = np.uint64(g + 1)
     last = np.uint64(g + intervals)
     one, two, three = np.uint64(1), np.uint64(2), np.uint64(3)
-    wake_next = np.zeros_like(wake_q_curr)
+    wake_next = np.zeros_like(wind_state_b)
     work_wind = 0.0
     inv_dt2 = 1.0 / (dt * dt)
     y_next = np.zeros_like(y_curr)
@@ -219,12 +221,17 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
         if wind_model != WIND_NONE:
             if wind_model == WIND_WAKE:
                 for i in range(first, last):
-                    wind_force[i] = wake_lift[i] * wake_q_curr[i]
+                    wind_force[i] = wake_lift[i] * wind_state_b[i]
             else:
+                cos_t = np.cos(pc_omega * t)
+                sin_t = np.sin(pc_omega * t)
                 for i in range(first, last):
-                    v = (y_curr[i] - y_prev[i]) / dt
-                    a = np.sqrt(y_curr[i] * y_curr[i] + (v / pc_omega) ** 2)
-                    wind_force[i] = power_curve_coefficient(a, pc_table, pc_step) * v
+                    re = wind_state_a[i] + pc_alpha * (2.0 * y_curr[i] * cos_t - wind_state_a[i])
+                    im = wind_state_b[i] + pc_alpha * (-2.0 * y_curr[i] * sin_t - wind_state_b[i])
+                    wind_state_a[i] = re
+                    wind_state_b[i] = im
+                    velocity = -pc_omega * (re * sin_t + im * cos_t)
+                    wind_force[i] = power_curve_coefficient(np.sqrt(re * re + im * im), pc_table, pc_step) * velocity
             for i in range(first, last):
                 y_next[i] += scale * wind_force[i]
         if has_load:
@@ -277,11 +284,11 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
             # the wake sees the span's acceleration of this step, stored in wind_force as scratch
             for i in range(first, last):
                 wind_force[i] = (y_next[i] - 2.0 * y_curr[i] + y_prev[i]) * inv_dt2
-            wake_update(wake_q_prev, wake_q_curr, wake_next, wind_force, wake_omega, wake_eps,
+            wake_update(wind_state_a, wind_state_b, wake_next, wind_force, wake_omega, wake_eps,
                         wake_coupling, dt, first, last)
             for i in range(first, last):
-                wake_q_prev[i] = wake_q_curr[i]
-                wake_q_curr[i] = wake_next[i]
+                wind_state_a[i] = wind_state_b[i]
+                wind_state_b[i] = wake_next[i]
         # rotate levels: prev <- curr <- next
         for p in range(n_points):
             u_prev[p] = u_curr[p]

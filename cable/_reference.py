@@ -32,8 +32,8 @@ def stiffness(y, intervals, weights):
 
 
 def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damping, node_length,
-            dt, t0, steps, node_load, load_omega, wind_model, wind_force, wake_q_prev, wake_q_curr,
-            wake_omega, wake_lift, wake_eps, wake_coupling, pc_table, pc_step, pc_omega, pt_nodes,
+            dt, t0, steps, node_load, load_omega, wind_model, wind_force, wind_state_a, wind_state_b,
+            wake_omega, wake_lift, wake_eps, wake_coupling, pc_table, pc_step, pc_omega, pc_alpha, pt_nodes,
             pt_weights, pt_mass, pt_damping, woodbury, harmonic, ad, b0, b1, cd, dd, att_state, u_prev,
             rec_nodes, rec_weights, record_every, record_offset, records, point_records, envelope,
             energy, point_energy):
@@ -57,15 +57,18 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
             source[int(p)] += amp * np.sin(omega * t + phase)
         wind = np.zeros(intervals - 1)
         if wind_model == WIND_WAKE:
-            wind = wake_lift[inner] * wake_q_curr[inner]
+            wind = wake_lift[inner] * wind_state_b[inner]
         elif wind_model == WIND_POWER_CURVE:
-            v = (y_curr[inner] - y_prev[inner]) / dt
-            amplitude = np.sqrt(y_curr[inner] ** 2 + (v / pc_omega) ** 2)
+            c_t, s_t = np.cos(pc_omega * t), np.sin(pc_omega * t)
+            wind_state_a[inner] += pc_alpha * (2 * y_curr[inner] * c_t - wind_state_a[inner])
+            wind_state_b[inner] += pc_alpha * (-2 * y_curr[inner] * s_t - wind_state_b[inner])
+            re, im = wind_state_a[inner], wind_state_b[inner]
+            amplitude = np.sqrt(re**2 + im**2)
             x = amplitude / pc_step
             last = len(pc_table) - 1
             inside = np.interp(np.minimum(x, last), np.arange(last + 1), pc_table)
             coefficient = np.where(x >= last, pc_table[last] * (last / np.maximum(x, last)) ** 2, inside)
-            wind = coefficient * v
+            wind = coefficient * (-pc_omega * (re * s_t + im * c_t))
         y_next = np.zeros_like(y_curr)
         y_next[inner] = (c_curr * y_curr[inner] - c_prev * y_prev[inner]
                          - node_length * stiffness(y_curr, intervals, weights)
@@ -88,12 +91,12 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
         if wind_model == WIND_WAKE:
             accel = (y_next[inner] - 2 * y_curr[inner] + y_prev[inner]) / dt**2
             om = wake_omega[inner]
-            q = wake_q_curr[inner]
+            q = wind_state_b[inner]
             a = 0.5 * wake_eps * om * (q * q - 1) * dt
-            q_next = (2 * q - wake_q_prev[inner] * (1 - a) - dt**2 * om**2 * q
+            q_next = (2 * q - wind_state_a[inner] * (1 - a) - dt**2 * om**2 * q
                       + dt**2 * wake_coupling * accel) / (1 + a)
-            wake_q_prev[inner] = q
-            wake_q_curr[inner] = q_next
+            wind_state_a[inner] = q
+            wind_state_b[inner] = q_next
         u_prev[:] = u_curr
         y_prev, y_curr = y_curr, y_next
         if (step + 1) % record_every == 0:

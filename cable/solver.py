@@ -160,26 +160,28 @@ class SpanSolver:
         nodes = slice(GHOSTS, GHOSTS + n)
         self.wind_model = 0 if wind is None else int(wind.model)
         self.wind_force = np.zeros(size)
-        self.wake_q_prev = np.zeros(size)
-        self.wake_q_curr = np.zeros(size)
+        self.wind_state_a = np.zeros(size)
+        self.wind_state_b = np.zeros(size)
         self.wake_omega = np.zeros(size)
         self.wake_lift = np.zeros(size)
         self.wake_eps = self.wake_coupling = 0.0
         self.pc_table = np.zeros(2)
         self.pc_step = 1.0
         self.pc_omega = 1.0
+        self.pc_alpha = 0.0
         if wind is None:
             return
         for target, values in ((self.wake_omega, wind.wake_omega), (self.wake_lift, wind.wake_lift),
-                               (self.wake_q_curr, wind.wake_q0)):
+                               (self.wind_state_b, wind.wake_q0)):
             values = np.asarray(values, dtype=float)
             if values.shape != (n,):
                 raise InputError(f"wind: per-node arrays need {n} values, got {values.shape}")
             target[nodes] = values
-        self.wake_q_prev[:] = self.wake_q_curr
+        if self.wind_model == 1:
+            self.wind_state_a[:] = self.wind_state_b  # wake: q at both levels
         self.wake_eps, self.wake_coupling = float(wind.wake_eps), float(wind.wake_coupling)
         self.pc_table = np.asarray(wind.pc_table, dtype=float)
-        self.pc_step, self.pc_omega = float(wind.pc_step), float(wind.pc_omega)
+        self.pc_step, self.pc_omega, self.pc_alpha = float(wind.pc_step), float(wind.pc_omega), float(wind.pc_alpha)
 
     def kernel_arguments(self, steps, records, offset, point_records=None):
         """The argument list of `_kernels.advance` (and of its NumPy twin) for `steps` steps."""
@@ -187,9 +189,9 @@ class SpanSolver:
             point_records = np.zeros((records.shape[0], self.n_points))
         return (self.y_prev, self.y_curr, self.model.intervals, self.model.ghost_sign, self.weights,
                 self.node_mass, self.node_damping, self.node_length, self.dt, self.time_s, steps,
-                self.node_load, self.load_omega, self.wind_model, self.wind_force, self.wake_q_prev,
-                self.wake_q_curr, self.wake_omega, self.wake_lift, self.wake_eps, self.wake_coupling,
-                self.pc_table, self.pc_step, self.pc_omega, self.pt_nodes, self.pt_weights,
+                self.node_load, self.load_omega, self.wind_model, self.wind_force, self.wind_state_a,
+                self.wind_state_b, self.wake_omega, self.wake_lift, self.wake_eps, self.wake_coupling,
+                self.pc_table, self.pc_step, self.pc_omega, self.pc_alpha, self.pt_nodes, self.pt_weights,
                 self.pt_mass, self.pt_damping, self.woodbury, self.harmonic, self.ad, self.b0, self.b1,
                 self.cd, self.dd, self.att_state, self.u_prev, self.rec_nodes, self.rec_weights,
                 self.record_every, offset, records, point_records, self.envelope, self.energy,

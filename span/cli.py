@@ -16,12 +16,13 @@ from cable.errors import InputError
 from .absorber_commands import register_absorber
 from .commands import register_conductors, register_modes
 from .damper_commands import register_dampers
+from .ebm_commands import register_ebm
 from .fatigue_commands import register_fatigue
 from .run_commands import register_run
 from .wind_commands import register_wind
 
 #: Every subcommand's registration function.
-REGISTRY = [register_run, register_fatigue, register_modes, register_conductors, register_dampers, register_absorber,
+REGISTRY = [register_run, register_ebm, register_fatigue, register_modes, register_conductors, register_dampers, register_absorber,
             register_wind]
 
 

@@ -140,3 +140,29 @@ def plot_fatigue(path, curve, operating, endurance_mpa):
     b.legend(fontsize=7)
     fig.tight_layout()
     _save(fig, path)
+
+
+def plot_ebm(path, data, positions, strain_limit):
+    """Clamp strain against wind speed (limits marked); with positions, a map over position and speed."""
+    if positions is None:
+        fig, ax = plt.subplots(figsize=(7, 4.5))
+        rows = data["tables"][0]["rows"]
+        v = [r["speed_m_s"] for r in rows]
+        for key, label in (("strain_lpc_A", "last point of contact, A"), ("strain_89mm_A", "89 mm (P-S), A")):
+            ax.plot(v, [r[key] for r in rows], "o-", label=label)
+        if "bare_strain_lpc_A" in rows[0]:
+            ax.plot(v, [r["bare_strain_lpc_A"] for r in rows], "k--", label="no dampers, last point of contact")
+        ax.axhline(strain_limit, color="red", lw=0.8, label=f"limit {strain_limit:g} microstrain")
+        ax.set(xlabel="wind speed (m/s)", ylabel="strain (microstrain, zero-to-peak)", yscale="log",
+               title=f"energy balance ({data['curve']}, {data['wind_power_convention']})")
+        ax.legend(fontsize=8)
+    else:
+        fig, ax = plt.subplots(figsize=(8, 5))
+        v = [r["speed_m_s"] for r in data["tables"][0]["rows"]]
+        grid = np.array([[r["strain_lpc_A"] for r in t["rows"]] for t in data["tables"]])
+        mesh = ax.pcolormesh(v, positions, grid, shading="nearest", cmap="viridis")
+        fig.colorbar(mesh, ax=ax, label="strain at the clamp (microstrain)")
+        ax.set(xlabel="wind speed (m/s)", ylabel="damper distance from the clamp (m)",
+               title="placement study: clamp strain")
+    fig.tight_layout()
+    _save(fig, path)

@@ -94,8 +94,8 @@ def _wind_forcing(scenario: Scenario, model):
     d = scenario.conductor.conductor.diameter_m
     if wind.model == "wake-oscillator":
         return wake_oscillator_forcing(nodes, wind.speed_m_s, d, wind.wake_parameters(), scenario.simulation.seed)
-    return power_curve_forcing(nodes, find_curve(wind.curve), wind.speed_m_s, d, wind.strouhal,
-                               wind.turbulence_intensity)
+    return power_curve_forcing(nodes, find_curve(wind.curve), wind.speed_m_s, d, model.grid.dt_s,
+                               wind.strouhal, wind.turbulence_intensity)
 
 
 def build_run(scenario: Scenario) -> RunSetup:
@@ -124,11 +124,32 @@ def build_run(scenario: Scenario) -> RunSetup:
     solver = SpanSolver(model, attachments=attachments, outputs=(rec_nodes, rec_weights),
                         record_every=record_every, wind=_wind_forcing(scenario, model),
                         track_envelope=scenario.output.envelope)
+    if scenario.wind.active and scenario.wind.model == "power-curve":
+        _seed_standing_wave(solver, scenario)
     k_ps = poffenberger_swart_constant(cond.outer_modulus_pa, cond.outer_wire_diameter_m, model.tension_n,
                                        cond.ei_min_nm2)
     return RunSetup(scenario, solver, names, probes, record_every,
                     strain_scale=1e6 * cond.outer_wire_diameter_m / 2,
                     ps_scale=1e6 * 2 * k_ps / cond.outer_modulus_pa)
+
+
+#: Amplitude of the standing wave that starts a power-curve run, in conductor diameters (the force
+#: is proportional to the velocity, so a span at rest would stay at rest).
+SEED_AMPLITUDE_D = 0.01
+
+
+def _seed_standing_wave(solver: SpanSolver, scenario: Scenario):
+    """Start from the sine standing wave nearest the Strouhal frequency, 0.01 D antinode, with the
+    forcing's phasor set to it."""
+    model = solver.model
+    cond = scenario.conductor.conductor
+    f = scenario.reference_frequency_hz()
+    k = float(wavenumber(f, model.tension_n, model.mass_kg_per_m, model.ei_nm2))
+    n = max(1, int(round(k * model.length_m / math.pi)))
+    x = model.grid.x_m
+    shape = SEED_AMPLITUDE_D * cond.diameter_m * np.sin(n * math.pi * x / model.length_m)
+    solver.set_initial(shape)
+    solver.wind_state_a[3:3 + len(shape)] = shape  # phasor of y = shape cos(w t)
 
 
 def _check(solver: SpanSolver, diameter_m: float):

@@ -104,7 +104,7 @@ def _solver(drake, wind=None):
 WINDS = {
     "none": None,
     "wake": lambda m: wake_oscillator_forcing(m.intervals + 1, 3.0, 0.02814, seed=4),
-    "power-curve": lambda m: power_curve_forcing(m.intervals + 1, find_curve("cigre"), 3.0, 0.02814),
+    "power-curve": lambda m: power_curve_forcing(m.intervals + 1, find_curve("cigre"), 3.0, 0.02814, m.grid.dt_s),
 }
 
 
@@ -123,7 +123,7 @@ def test_compiled_step_equals_numpy_twin(drake, wind):
     assert np.allclose(a.energy, b.energy, rtol=1e-10, atol=1e-18)
     assert np.allclose(a.point_energy, b.point_energy, rtol=1e-10, atol=1e-18)
     assert np.allclose(a.att_state, b.att_state, rtol=1e-10)
-    assert np.allclose(a.wake_q_curr, b.wake_q_curr, rtol=1e-9, atol=1e-15)
+    assert np.allclose(a.wind_state_b, b.wind_state_b, rtol=1e-9, atol=1e-15)
 
 
 @pytest.mark.parametrize("wind", list(WINDS))

@@ -9,11 +9,14 @@ discretised with central differences, the damping term centred:
     q^{n+1} [1 + a] = 2 q^n - q^{n-1} [1 - a] - dt^2 Omega^2 q^n + dt^2 (A/D) y''^n,
     a = eps Omega (q_n^2 - 1) dt / 2.
 
-Power-curve forcing: a force per unit length in phase with the local velocity,
-F = c(a) v with c(a) = 2 P(a) / (w^2 a^2), so that its cycle average on y = a sin(w t) is P(a); the
-local amplitude is estimated as a^2 = y^2 + (v / w)^2 at the known vibration frequency w. c(a) is
-tabulated on a uniform amplitude grid (wind/forcing.py) and interpolated linearly; above the table
-the power is held at its last value (c ~ 1 / a^2).
+Power-curve forcing: a force per unit length in phase with the local velocity of the motion at the
+Strouhal frequency w, F = c(|A|) Re(i w A e^{i w t}) with c(a) = 2 P(a) / (w^2 a^2), so that on
+y = a cos(w t + phi) its cycle average is P(a). A is the node's displacement phasor, demodulated and
+low-pass filtered, A <- A + alpha (2 y e^{-i w t} - A), alpha = dt / tau with tau three Strouhal
+periods: the energy balance method's single-frequency assumption made explicit, so that the force
+feeds no other frequency (a force on the whole velocity pumps every mode and the clamps' boundary
+layer). c(a) is tabulated on a uniform amplitude grid (wind/forcing.py) and interpolated linearly;
+above the table the power is held at its last value (c ~ 1 / a^2).
 """
 
 from __future__ import annotations

@@ -5,9 +5,10 @@
   (op. cit., section 4): St = 0.2, eps = 0.3, A = 12, C_L0 = 0.3; for stranded conductors the
   Strouhal number defaults to 0.185 (wind/shedding.py). The initial q is small and random, drawn
   from a seeded generator so that runs are reproducible.
-* `power_curve_forcing`: F = c(a) v with c(a) = 2 P(a) / (w^2 a^2) and P(a) = f^3 D^4 fnc(a/D) of a
-  power curve (wind/power.py) at the Strouhal frequency w; below the curve's smallest amplitude the
-  coefficient is held (the curves' finite power at zero amplitude would make it infinite).
+* `power_curve_forcing`: F = c(|A|) x (velocity of the Strouhal-frequency component, wind/_kernels.py)
+  with c(a) = 2 P(a) / (w^2 a^2) and P(a) = f^3 D^4 fnc(a/D) of a power curve (wind/power.py); below
+  the curve's smallest amplitude the coefficient is held (the curves' finite power at zero amplitude
+  would make it infinite).
 """
 
 from __future__ import annotations
@@ -33,6 +34,8 @@ WAKE_CL0 = 0.3
 WAKE_Q0_AMPLITUDE = 0.01
 #: Samples of the power-curve coefficient table.
 TABLE_POINTS = 512
+#: Time constant of the power-curve forcing's phasor filter, in Strouhal periods.
+PHASOR_PERIODS = 3.0
 #: Smallest amplitude ratio at which the power-curve coefficient is evaluated [-].
 MIN_AMPLITUDE_RATIO = 0.01
 
@@ -50,6 +53,7 @@ class NodeForcing:
     pc_table: np.ndarray = None
     pc_step: float = 1.0
     pc_omega: float = 1.0
+    pc_alpha: float = 0.0
     shedding_hz: float = 0.0
 
 
@@ -100,13 +104,14 @@ def power_curve_coefficients(curve: PowerCurve, frequency_hz, diameter_m, turbul
     return 2 * power / (omega**2 * amplitude**2), step
 
 
-def power_curve_forcing(nodes: int, curve: PowerCurve, speed_m_s, diameter_m, strouhal=STROUHAL_STRANDED,
+def power_curve_forcing(nodes: int, curve: PowerCurve, speed_m_s, diameter_m, dt_s, strouhal=STROUHAL_STRANDED,
                         turbulence_intensity=0.0):
-    """NodeForcing of the power-curve force at the Strouhal frequency of `speed_m_s`."""
+    """NodeForcing of the power-curve force at the Strouhal frequency of `speed_m_s` (step dt_s [s])."""
     speed = float(np.mean(_speeds(nodes, speed_m_s)))
     if speed <= 0:
         raise InputError("wind.speed_m_s: power-curve forcing needs a wind speed > 0")
     f = shedding_frequency(speed, diameter_m, strouhal)
     table, step = power_curve_coefficients(curve, f, diameter_m, turbulence_intensity)
     zeros = np.zeros(nodes)
-    return NodeForcing(WIND_POWER_CURVE, zeros, zeros, zeros, 0.0, 0.0, table, step, 2 * math.pi * f, f)
+    return NodeForcing(WIND_POWER_CURVE, zeros, zeros, zeros, 0.0, 0.0, table, step, 2 * math.pi * f,
+                       dt_s * f / PHASOR_PERIODS, f)

@@ -5,8 +5,8 @@ D [m]; fnc [W / (m Hz^3 m^4)] is the reduced power. Each curve takes the amplitu
 convention (shared/reference/physics.md, section 3):
 
 * "cigre" (CIGRE / Foti & Martinelli 2018, antinode zero-to-peak y0/D):
-  fnc = -99.73 x^3 + 101.62 x^2 + 0.1627 x + 0.2256, used on 0 <= x <= 1.0 (it turns negative just
-  above 1.0); turbulence factor 1 / sqrt(1 + (Iv / 0.09)^2).
+  fnc = -99.73 x^3 + 101.62 x^2 + 0.1627 x + 0.2256, used on 0 <= x <= 1.02 (it turns negative at
+  1.023); turbulence factor 1 / sqrt(1 + (Iv / 0.09)^2).
 * "iec" (IEC 61897 Annex C, peak-to-peak Y_pp/D): fnc = 10^z, z = sum a_n X^n, X = log10(Y_pp/D),
   used on 0.005 <= Y_pp/D <= 1.5 (the fit decays to ~1e-5 there).
 * EPRI Orange Book (2009) tables A2.1-1/2, antinode zero-to-peak A/D, linearly interpolated between
@@ -72,7 +72,12 @@ class PowerCurve:
                              f"Y/D in [{lo:g}, {hi:g}], got {np.ravel(x).tolist()}")
         if not (0 <= turbulence_intensity < 1):
             raise InputError(f"turbulence_intensity: must be in [0, 1), got {turbulence_intensity!r}")
-        return self._fnc(x) * turbulence_factor(turbulence_intensity) if self.name == "cigre" else self._fnc(x)
+        return self._fnc(x) * self.turbulence_multiplier(turbulence_intensity)
+
+    def turbulence_multiplier(self, intensity) -> float:
+        """Reduction of the power by turbulence: the CIGRE factor for "cigre", 1 for the others
+        (their sources give none)."""
+        return turbulence_factor(intensity) if self.name == "cigre" else 1.0
 
     def _fnc(self, x):
         if self.name == "cigre":
@@ -104,7 +109,7 @@ def turbulence_factor(intensity) -> float:
 
 
 CURVES = {
-    "cigre": PowerCurve("cigre", "CIGRE (Foti & Martinelli 2018)", "zero-to-peak", (0.0, 1.0)),
+    "cigre": PowerCurve("cigre", "CIGRE (Foti & Martinelli 2018)", "zero-to-peak", (0.0, 1.02)),
     "iec": PowerCurve("iec", "IEC 61897 Annex C", "peak-to-peak", (0.005, 1.5)),
     **{key: PowerCurve(key, label, "zero-to-peak", (points[0][0], points[-1][0]))
        for key, (label, points) in EPRI_TABLES.items()},
