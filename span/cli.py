@@ -19,10 +19,11 @@ from .damper_commands import register_dampers
 from .ebm_commands import register_ebm
 from .fatigue_commands import register_fatigue
 from .run_commands import register_run
+from .sweep_commands import register_sweep
 from .wind_commands import register_wind
 
 #: Every subcommand's registration function.
-REGISTRY = [register_run, register_ebm, register_fatigue, register_modes, register_conductors, register_dampers, register_absorber,
+REGISTRY = [register_run, register_sweep, register_ebm, register_fatigue, register_modes, register_conductors, register_dampers, register_absorber,
             register_wind]
 
 

@@ -48,19 +48,28 @@ def wind_fraction(args, speed: float) -> tuple[float, str]:
     return 1.0, "no wind distribution given: the run's wind is assumed all year"
 
 
-def fatigue_command(args) -> Report:
-    if not args.bin_width > 0:
-        raise InputError(f"--bin-width: must be > 0 m/s, got {args.bin_width}")
-    handle = open_result(args.result, allow_incomplete=True, command="stockbridge fatigue")
+def read_scenario(handle, path):
+    """The scenario a run file was made from (its `scenario` attribute)."""
+    try:
+        return scenario_from_dict(tomllib.loads(handle.attrs["scenario"]))
+    except (KeyError, tomllib.TOMLDecodeError, InputError) as error:
+        raise InputError(f"{path}: its scenario attribute cannot be read ({error})") from None
+
+
+def run_fatigue(result_path, fraction, wind_note, from_s=None, sn=None, strain_limit=150.0,
+                strain_convention="zero-to-peak", command="stockbridge fatigue", keep_cycles=False) -> dict:
+    """Damage and life at both clamps of a run file (module docstring of span/fatigue.py).
+
+    `fraction` is the fraction of the year the run's wind blows. With keep_cycles the stress
+    amplitudes and counts stay in the result (keys "_stress", "_counts") for plotting.
+    """
+    handle = open_result(result_path, allow_incomplete=True, command=command)
     with handle:
-        try:
-            scenario = scenario_from_dict(tomllib.loads(handle.attrs["scenario"]))
-        except (KeyError, tomllib.TOMLDecodeError, InputError) as error:
-            raise InputError(f"{args.result}: its scenario attribute cannot be read ({error})") from None
+        scenario = read_scenario(handle, result_path)
         time = handle["time"][:]
         if time.size < 3:
-            raise InputError(f"{args.result}: too few samples for cycle counting")
-        start = args.from_s if args.from_s is not None else time[-1] / 2
+            raise InputError(f"{result_path}: too few samples for cycle counting")
+        start = from_s if from_s is not None else time[-1] / 2
         window = time >= start
         duration = float(time[window][-1] - time[window][0]) if window.sum() > 1 else 0.0
         if duration <= 0:
@@ -68,10 +77,8 @@ def fatigue_command(args) -> Report:
         strains = {end: {loc: handle[f"clamps/{end}/{loc}"][:][window] for loc in LOCATIONS}
                    for end in handle["clamps"]}
     cond = scenario.conductor.conductor
-    curve = parse_sn(args.sn) if args.sn else safe_border_line(cond.layer_count)
+    curve = parse_sn(sn) if sn else safe_border_line(cond.layer_count)
     endurance = EPRI_ENDURANCE_MPA["single" if cond.layer_count <= 1 else "multi"]
-    speed = scenario.wind.speed_m_s if scenario.wind.active else 0.0
-    fraction, wind_note = wind_fraction(args, speed)
     clamps = {}
     for end, series in strains.items():
         clamps[end] = {}
@@ -90,20 +97,39 @@ def fatigue_command(args) -> Report:
                 "damage_in_window": damage, "damage_per_year": yearly,
                 "life_years": (1 / yearly) if yearly > 0 else math.inf,
                 "above_epri_endurance": bool(stress.max(initial=0.0) > endurance),
-                "strain_check": check_strain_limit(max_amp, args.strain_limit, args.strain_convention),
-                "_stress": stress, "_counts": counts,
+                "strain_check": check_strain_limit(max_amp, strain_limit, strain_convention),
             }
-    if args.plot:
-        plot_fatigue(args.plot, curve, {f"{end} {loc}": (c["_stress"], c["_counts"] * YEAR_S * fraction / duration)
-                                        for end, locs in clamps.items() for loc, c in locs.items()}, endurance)
-    for locs in clamps.values():
-        for c in locs.values():
-            del c["_stress"], c["_counts"]
-    data = {"result": str(args.result), "conductor": cond.name, "sn_curve": curve.name,
-            "epri_endurance_mpa": endurance, "wind_speed_m_s": speed, "time_fraction": fraction,
-            "wind_distribution": wind_note, "counting_window_s": [float(start), float(start + duration)],
+            if keep_cycles:
+                clamps[end][loc].update(_stress=stress, _counts=counts * YEAR_S * fraction / duration)
+    return {"result": str(result_path), "conductor": cond.name, "sn_curve": curve.name, "_curve": curve,
+            "epri_endurance_mpa": endurance, "wind_speed_m_s": scenario.wind.speed_m_s if scenario.wind.active else 0.0,
+            "time_fraction": fraction, "wind_distribution": wind_note,
+            "counting_window_s": [float(start), float(start + duration)],
             "half_cycle_policy": "ASTM E1049: residue counted as half cycles", "clamps": clamps}
-    lines = [f"{args.result}: {cond.name}, {curve.name}; window {start:.1f}-{start + duration:.1f} s",
+
+
+def _run_speed(result_path) -> float:
+    handle = open_result(result_path, allow_incomplete=True, command="stockbridge fatigue")
+    with handle:
+        scenario = read_scenario(handle, result_path)
+    return scenario.wind.speed_m_s if scenario.wind.active else 0.0
+
+
+def fatigue_command(args) -> Report:
+    if not args.bin_width > 0:
+        raise InputError(f"--bin-width: must be > 0 m/s, got {args.bin_width}")
+    fraction, wind_note = wind_fraction(args, _run_speed(args.result))
+    data = run_fatigue(args.result, fraction, wind_note, args.from_s, args.sn, args.strain_limit,
+                       args.strain_convention, keep_cycles=bool(args.plot))
+    curve = data.pop("_curve")
+    clamps = data["clamps"]
+    if args.plot:
+        plot_fatigue(args.plot, curve, {f"{end} {loc}": (c.pop("_stress"), c.pop("_counts"))
+                                        for end, locs in clamps.items() for loc, c in locs.items()},
+                     data["epri_endurance_mpa"])
+    start, stop = data["counting_window_s"]
+    speed = data["wind_speed_m_s"]
+    lines = [f"{args.result}: {data['conductor']}, {data['sn_curve']}; window {start:.1f}-{stop:.1f} s",
              f"wind {speed:g} m/s, time fraction {fraction:.4g} ({wind_note})",
              f"{'clamp':>5} {'location':<28} {'cycles':>9} {'max sa MPa':>10} {'damage/yr':>10} {'life (yr)':>10}"]
     for end, locs in clamps.items():

@@ -166,3 +166,24 @@ def plot_ebm(path, data, positions, strain_limit):
                title="placement study: clamp strain")
     fig.tight_layout()
     _save(fig, path)
+
+
+def plot_compare(path, keys, ranking):
+    """Heat map of clamp strain over the first placement key and wind speed; the best placements."""
+    fig, (a, b) = plt.subplots(1, 2, figsize=(12, 4.5))
+    numeric = keys and all(isinstance(r["placement"].get(keys[0]), (int, float)) for r in ranking)
+    if numeric:
+        rows = sorted(ranking, key=lambda r: r["placement"][keys[0]])
+        speeds = rows[0]["speeds_m_s"]
+        grid = np.array([r["strain_lpc_by_speed"] for r in rows if len(r["strain_lpc_by_speed"]) == len(speeds)])
+        y = [r["placement"][keys[0]] for r in rows if len(r["strain_lpc_by_speed"]) == len(speeds)]
+        mesh = a.pcolormesh(speeds, y, grid, shading="nearest", cmap="viridis")
+        fig.colorbar(mesh, ax=a, label="worst clamp strain (microstrain)")
+        a.set(xlabel="wind speed (m/s)", ylabel=keys[0], title="clamp strain over placement and wind")
+    for r in ranking[:5]:
+        label = ", ".join(f"{k}={v}" for k, v in r["placement"].items()) or "case"
+        b.plot(r["speeds_m_s"], r["strain_lpc_by_speed"], "o-", ms=3, label=label)
+    b.set(xlabel="wind speed (m/s)", ylabel="clamp strain (microstrain)", title="best placements")
+    b.legend(fontsize=7)
+    fig.tight_layout()
+    _save(fig, path)

@@ -149,7 +149,7 @@ def test_foreign_and_truncated_files_are_refused(tmp_path):
         assert result.returncode == 2 and result.stderr.count("\n") == 1 and "Traceback" not in result.stderr
 
 
-SUBCOMMANDS = [["run"], ["plot"], ["fatigue"], ["ebm"], ["modes"], ["conductors"], ["dampers"], ["damper"], ["absorber"],
+SUBCOMMANDS = [["run"], ["plot"], ["fatigue"], ["ebm"], ["sweep"], ["compare"], ["modes"], ["conductors"], ["dampers"], ["damper"], ["absorber"],
                ["absorber", "undamped"], ["absorber", "damped"], ["wind"], ["wind", "shedding"],
                ["wind", "power"], ["wind", "curves"], ["wind", "lock-in"]]
 
