@@ -23,14 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cable.errors import InputError
-
-
-def _positive(name, value, allow_zero=False):
-    ok = isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
-    if not ok or value < 0 or (value == 0 and not allow_zero):
-        raise InputError(f"{name}: must be a number {'>=' if allow_zero else '>'} 0, got {value!r}")
-    return float(value)
+from cable.errors import check_positive
 
 
 @dataclass(frozen=True)
@@ -46,9 +39,9 @@ class TwoDofAbsorber:
 
     def __post_init__(self):
         for name in ("m1", "k1", "m2", "k2"):
-            _positive(name, getattr(self, name))
+            check_positive(name, getattr(self, name))
         for name in ("c1", "c2"):
-            _positive(name, getattr(self, name), allow_zero=True)
+            check_positive(name, getattr(self, name), allow_zero=True)
 
     @property
     def mass_ratio(self) -> float:

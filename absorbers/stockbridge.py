@@ -42,15 +42,9 @@ from pathlib import Path
 import numpy as np
 from scipy.linalg import eigh
 
-from cable.errors import InputError
+from cable.errors import InputError, check_positive
 
 CATALOGUE_PATH = Path(__file__).with_name("dampers.toml")
-
-
-def _check_positive(name, value, allow_zero=False):
-    ok = isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
-    if not ok or value < 0 or (value == 0 and not allow_zero):
-        raise InputError(f"{name}: must be a number {'>=' if allow_zero else '>'} 0, got {value!r}")
 
 
 @dataclass(frozen=True)
@@ -67,9 +61,9 @@ class DamperSide:
 
     def __post_init__(self):
         for key in ("mass_kg", "inertia_kg_m2", "length_m", "messenger_ei_nm2"):
-            _check_positive(f"damper side {key}", getattr(self, key))
+            check_positive(f"damper side {key}", getattr(self, key))
         for key in ("messenger_mass_kg_per_m", "messenger_loss_factor"):
-            _check_positive(f"damper side {key}", getattr(self, key), allow_zero=True)
+            check_positive(f"damper side {key}", getattr(self, key), allow_zero=True)
         if not (isinstance(self.cg_offset_m, (int, float)) and abs(self.cg_offset_m) < self.length_m):
             raise InputError(f"damper side cg_offset_m: must be a number with |e| < length_m, got {self.cg_offset_m!r}")
 
@@ -159,7 +153,7 @@ class StockbridgeDamper:
     reduced: bool = False
 
     def __post_init__(self):
-        _check_positive("damper clamp_mass_kg", self.clamp_mass_kg, allow_zero=True)
+        check_positive("damper clamp_mass_kg", self.clamp_mass_kg, allow_zero=True)
         if len(self.sides) != 2:
             raise InputError(f"damper sides: a Stockbridge damper has 2 sides, got {len(self.sides)}")
 
@@ -228,7 +222,7 @@ def iec_sweep(damper: StockbridgeDamper, diameter_m: float, velocity_m_s: float 
 
     Returns frequencies [Hz], impedance [N s/m] (complex) and power [W].
     """
-    _check_positive("--conductor diameter", diameter_m)
+    check_positive("--conductor diameter", diameter_m)
     freqs = np.geomspace(0.18 / diameter_m, 1.4 / diameter_m, points)
     z = damper.impedance(freqs)
     return freqs, z, 0.5 * z.real * velocity_m_s**2

@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 from functools import cache
 from pathlib import Path
 
-from .errors import InputError
+from .errors import InputError, check_positive
 
 CATALOGUE_PATH = Path(__file__).with_name("conductors.toml")
 
@@ -53,14 +53,8 @@ class Layer:
             raise InputError(f"layer kind: {self.kind!r} is not one of {', '.join(LAYER_KINDS)}")
         if not (isinstance(self.count, int) and self.count >= 1):
             raise InputError(f"layer count: must be a whole number >= 1, got {self.count!r}")
-        _positive("layer wire_diameter_m", self.wire_diameter_m)
-        _positive("layer modulus_pa", self.modulus_pa)
-
-
-def _positive(name: str, value) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value <= 0:
-        raise InputError(f"{name}: must be a finite number > 0, got {value!r}")
-    return float(value)
+        check_positive("layer wire_diameter_m", self.wire_diameter_m)
+        check_positive("layer modulus_pa", self.modulus_pa)
 
 
 def pitch_radii(layers: tuple[Layer, ...]) -> tuple[list[float], float]:
@@ -135,7 +129,7 @@ class Conductor:
     def __post_init__(self):
         for key in ("diameter_m", "mass_kg_per_m", "rts_n", "ei_min_nm2", "ei_max_nm2",
                     "outer_wire_diameter_m", "outer_modulus_pa"):
-            _positive(f"conductor.{key}", getattr(self, key))
+            check_positive(f"conductor.{key}", getattr(self, key))
         if self.ei_min_nm2 > self.ei_max_nm2:
             raise InputError(
                 f"conductor.ei_min_nm2: {self.ei_min_nm2} exceeds ei_max_nm2 {self.ei_max_nm2}")
@@ -176,7 +170,7 @@ class Conductor:
             return self.ei_max_nm2
         if isinstance(choice, str):
             raise InputError(f"conductor.bending_stiffness: {choice!r} is not 'min', 'max' or a value in N m^2")
-        return _positive("conductor.bending_stiffness", choice)
+        return check_positive("conductor.bending_stiffness", choice)
 
     def summary(self) -> dict:
         """Plain-data description (SI units) for reports and JSON."""

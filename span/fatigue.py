@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 import rainflow
 
-from cable.errors import InputError
+from cable.errors import InputError, check_positive
 
 #: Seconds per year (365.25 days).
 YEAR_S = 365.25 * 86400
@@ -49,9 +49,7 @@ class SNCurve:
 
     def __post_init__(self):
         for key in ("a1", "b1", "a2", "b2", "knee_cycles"):
-            value = getattr(self, key)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-                raise InputError(f"--sn: {key} must be a number > 0, got {value!r}")
+            check_positive(f"--sn {key}", getattr(self, key))
 
     def stress_mpa(self, cycles):
         """Allowed stress amplitude [MPa] at N cycles."""

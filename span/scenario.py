@@ -15,7 +15,6 @@ one `InputError` line.
 
 from __future__ import annotations
 
-import math
 import tomllib
 
 import tomli_w

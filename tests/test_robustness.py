@@ -1,8 +1,6 @@
 """Robustness: the bad-scenario corpus, interrupted and killed runs, blow-up, reproducibility, fuzzing."""
 
-import json
 import math
-import os
 import signal
 import subprocess
 import sys

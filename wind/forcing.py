@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cable.errors import InputError
+from cable.errors import InputError, check_positive
 
 from ._kernels import WIND_POWER_CURVE, WIND_WAKE
 from .power import PowerCurve
@@ -69,9 +69,7 @@ class WakeParameters:
 
     def __post_init__(self):
         for key in ("strouhal", "epsilon", "a", "cl0", "air_density"):
-            value = getattr(self, key)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-                raise InputError(f"wind.{key}: must be a number > 0, got {value!r}")
+            check_positive(f"wind.{key}", getattr(self, key))
 
 
 def _speeds(nodes: int, speed_m_s) -> np.ndarray:

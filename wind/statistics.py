@@ -9,13 +9,12 @@ Bins are centred on the given speeds, with edges midway between neighbours.
 from __future__ import annotations
 
 import csv
-import math
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from cable.errors import InputError
+from cable.errors import InputError, check_positive
 
 
 def bin_edges(speeds_m_s) -> np.ndarray:
@@ -38,9 +37,7 @@ class Weibull:
 
     def __post_init__(self):
         for key in ("shape", "scale"):
-            value = getattr(self, key)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-                raise InputError(f"--wind weibull:{key}: must be a number > 0, got {value!r}")
+            check_positive(f"--wind weibull:{key}", getattr(self, key))
 
     def cdf(self, speed_m_s):
         return 1.0 - np.exp(-((np.asarray(speed_m_s, dtype=float) / self.scale) ** self.shape))
