@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 
 from cable.errors import InputError
@@ -70,7 +72,7 @@ def ebm_command(args) -> Report:
                 row["bare_strain_lpc_A"] = float(bare["strain_lpc_A"][0, si])
             rows.append(row)
         tables.append({"distance_m": None if positions is None else float(positions[li]), "rows": rows})
-    data = {"scenario": str(args.scenario), "curve": inp.curve.name, "wind_power_convention": args.wind_power,
+    data = {"scenario": str(args.scenario), "scenario_path": str(Path(args.scenario).resolve()), "curve": inp.curve.name, "wind_power_convention": args.wind_power,
             "method": args.method, "damper_damping": args.damper_damping, "self_damping": scenario.self_damping.law, "tb273": tb273, "tables": tables,
             "amplitude_convention": "antinode zero-to-peak"}
     if args.plot:

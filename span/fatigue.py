@@ -118,3 +118,20 @@ def check_strain_limit(max_amplitude_microstrain, limit_microstrain, convention)
     value = max_amplitude_microstrain * (2 if convention == "peak-to-peak" else 1)
     return {"limit_microstrain": limit_microstrain, "convention": convention, "value_microstrain": value,
             "within": bool(value <= limit_microstrain)}
+
+
+def constant_amplitude_life(speeds_m_s, frequencies_hz, strain_microstrain, modulus_pa, curve: SNCurve,
+                            fractions) -> dict:
+    """Yearly damage and life from one steady strain amplitude per wind speed (EBM tables, sweeps).
+
+    damage/year = sum_speeds fraction x f x YEAR_S / N(E_a eps_a): each speed vibrates at its
+    frequency with a constant zero-to-peak amplitude for its fraction of the year. Speeds with no
+    sustained vibration (nan or 0 strain) add nothing.
+    """
+    f = np.asarray(frequencies_hz, dtype=float)
+    stress = modulus_pa * np.nan_to_num(np.asarray(strain_microstrain, dtype=float)) * 1e-6 / 1e6
+    yearly_by_speed = np.asarray(fractions) * f * YEAR_S / curve.cycles(stress)
+    yearly = float(np.sum(yearly_by_speed))
+    return {"speeds_m_s": np.asarray(speeds_m_s, dtype=float).tolist(), "stress_amplitude_mpa": stress.tolist(),
+            "damage_per_year_by_speed": yearly_by_speed.tolist(), "damage_per_year": yearly,
+            "life_years": (1 / yearly) if yearly > 0 else math.inf}

@@ -2,20 +2,23 @@
 
 from __future__ import annotations
 
+import json
 import math
 import tomllib
+from pathlib import Path
 
+import h5py
 import numpy as np
 
 from cable.errors import InputError
 from wind.statistics import Weibull, bin_edges, histogram_fractions
 
 from .commands import Report
-from .fatigue import (EPRI_ENDURANCE_MPA, YEAR_S, check_strain_limit, miner_damage, parse_sn,
-                      rainflow_cycles, safe_border_line)
+from .fatigue import (EPRI_ENDURANCE_MPA, YEAR_S, check_strain_limit, constant_amplitude_life, miner_damage,
+                      parse_sn, rainflow_cycles, safe_border_line)
 from .plots import plot_fatigue
-from .results import open_result
-from .scenario import scenario_from_dict
+from .results import SWEEP_FORMAT, open_result, read_sweep_records
+from .scenario import load_scenario, scenario_from_dict
 
 LOCATIONS = {"strain_lpc": "last point of contact", "strain_89mm": "89 mm (Poffenberger-Swart)"}
 HISTOGRAM_BINS = 20
@@ -46,6 +49,15 @@ def wind_fraction(args, speed: float) -> tuple[float, str]:
         fraction = float(fractions[k]) if 0 <= k < len(fractions) else 0.0
         return fraction, f"histogram {args.wind_histogram}, bin {edges[max(k, 0)]:g}-{edges[min(k + 1, len(edges) - 1)]:g} m/s"
     return 1.0, "no wind distribution given: the run's wind is assumed all year"
+
+
+def _is_sweep(path) -> bool:
+    """True for a stockbridge sweep file (checked without opening run files twice)."""
+    try:
+        with h5py.File(path, "r") as f:
+            return f.attrs.get("format") == SWEEP_FORMAT
+    except OSError:
+        return False
 
 
 def read_scenario(handle, path):
@@ -115,9 +127,80 @@ def _run_speed(result_path) -> float:
     return scenario.wind.speed_m_s if scenario.wind.active else 0.0
 
 
+def speed_fractions(args, speeds) -> tuple[np.ndarray, str]:
+    """Time fraction of each speed's bin (bins midway between the speeds) from --wind / --wind-histogram."""
+    speeds = np.asarray(speeds, dtype=float)
+    edges = bin_edges(np.unique(speeds))
+    if args.wind:
+        w = parse_weibull(args.wind)
+        per_bin = np.diff(w.cdf(edges))
+        note = f"Weibull k={w.shape:g}, C={w.scale:g} m/s"
+    elif args.wind_histogram:
+        hist_speeds, hist_fractions = histogram_fractions(args.wind_histogram)
+        per_bin = np.array([hist_fractions[(hist_speeds >= lo) & (hist_speeds < hi)].sum()
+                            for lo, hi in zip(edges[:-1], edges[1:])])
+        note = f"histogram {args.wind_histogram}"
+    else:
+        raise InputError("--wind: EBM tables and sweeps need a wind distribution (--wind or --wind-histogram)")
+    centres = np.unique(speeds)
+    return per_bin[np.searchsorted(centres, speeds)], note
+
+
+def amplitude_tables(path):
+    """(label, speeds, frequencies, {end: strain at 89 mm}, conductor) per placement, from an EBM JSON
+    table (stockbridge ebm --json) or a sweep file."""
+    path = Path(path)
+    if path.suffix.lower() == ".json":
+        try:
+            data = json.loads(path.read_text(encoding="utf-8"))
+            scenario = load_scenario(data.get("scenario_path", data["scenario"]))
+            tables = []
+            for table in data["tables"]:
+                rows = table["rows"]
+                label = "scenario" if table["distance_m"] is None else f"dampers at {table['distance_m']:g} m"
+                tables.append((label, [r["speed_m_s"] for r in rows], [r["frequency_hz"] for r in rows],
+                               {e: [r[f"strain_89mm_{e}"] for r in rows] for e in ("A", "B")}))
+        except (OSError, ValueError, KeyError, TypeError) as error:
+            raise InputError(f"{path}: not an EBM table from stockbridge ebm --json ({error})") from None
+        return tables, scenario.conductor.conductor
+    attrs, records = read_sweep_records(path)
+    scenario = load_scenario(attrs["base"])
+    groups = {}
+    for r in records:
+        if r["status"] != "done":
+            continue
+        key = json.dumps({k: v for k, v in sorted(r["params"].items()) if k != "wind.speed_m_s"})
+        groups.setdefault(key, []).append(r)
+    tables = []
+    for key, cases in groups.items():
+        cases.sort(key=lambda r: r["speed_m_s"])
+        tables.append((key, [r["speed_m_s"] for r in cases], [r["dominant_frequency_hz"] for r in cases],
+                       {e: [r[f"peak_strain_89mm_{e}"] for r in cases] for e in ("A", "B")}))
+    return tables, scenario.conductor.conductor
+
+
+def table_fatigue_command(args) -> Report:
+    """Life per placement from EBM tables or sweep files (span/fatigue.py constant_amplitude_life)."""
+    tables, cond = amplitude_tables(args.result)
+    curve = parse_sn(args.sn) if args.sn else safe_border_line(cond.layer_count)
+    results, lines = [], [f"{args.result}: {cond.name}, {curve.name}, constant amplitude per wind speed"]
+    for label, speeds, freqs, strains in tables:
+        fractions, note = speed_fractions(args, speeds)
+        ends = {end: constant_amplitude_life(speeds, freqs, strain, cond.outer_modulus_pa, curve, fractions)
+                for end, strain in strains.items()}
+        results.append({"placement": label, "clamps": ends, "wind_distribution": note})
+        life = min(e["life_years"] for e in ends.values())
+        lines.append(f"{label}: life {'inf' if math.isinf(life) else f'{life:.4g}'} years "
+                     f"(A {ends['A']['damage_per_year']:.3g}/yr, B {ends['B']['damage_per_year']:.3g}/yr at 89 mm)")
+    return Report("\n".join(lines), {"result": str(args.result), "sn_curve": curve.name, "placements": results,
+                                      "amplitude_source": "EBM steady amplitude, or a sweep case's peak (conservative)"})
+
+
 def fatigue_command(args) -> Report:
     if not args.bin_width > 0:
         raise InputError(f"--bin-width: must be > 0 m/s, got {args.bin_width}")
+    if Path(args.result).suffix.lower() == ".json" or _is_sweep(args.result):
+        return table_fatigue_command(args)
     fraction, wind_note = wind_fraction(args, _run_speed(args.result))
     data = run_fatigue(args.result, fraction, wind_note, args.from_s, args.sn, args.strain_limit,
                        args.strain_convention, keep_cycles=bool(args.plot))
@@ -148,10 +231,11 @@ def fatigue_command(args) -> Report:
 
 def register_fatigue(sub):
     p = sub.add_parser("fatigue", help="rainflow, Safe Border Line, Miner: damage and life in years",
-                       description="Fatigue damage and life at the clamps from a run file: rainflow "
-                                   "counting (ASTM E1049), CIGRE Safe Border Line or a user S-N curve, "
-                                   "Miner's rule, over a wind-speed distribution.")
-    p.add_argument("result", help="HDF5 file written by stockbridge run")
+                       description="Fatigue damage and life at the clamps: from a run file (rainflow, "
+                                   "ASTM E1049), or from an EBM table (stockbridge ebm --json > T.json) or "
+                                   "a sweep file (one amplitude per wind speed); CIGRE Safe Border Line or "
+                                   "a user S-N curve, Miner's rule, over a wind-speed distribution.")
+    p.add_argument("result", help="run file (stockbridge run), sweep file, or EBM table (.json)")
     wind = p.add_mutually_exclusive_group()
     wind.add_argument("--wind", metavar="weibull:shape=K,scale=C", help="Weibull wind-speed distribution")
     wind.add_argument("--wind-histogram", metavar="FILE", help="CSV with speed_m_s and fraction (or hours)")

@@ -1,15 +1,18 @@
-"""Reading run files back: validation of foreign, truncated or incomplete HDF5 files."""
+"""Reading run and sweep files back: validation of foreign, truncated or incomplete HDF5 files."""
 
 from __future__ import annotations
 
+import json
 import sys
 from pathlib import Path
 
 import h5py
+import numpy as np
 
 from cable.errors import InputError
 
 FORMAT = "stockbridge span run 1"
+SWEEP_FORMAT = "stockbridge sweep 1"
 
 
 def read_hdf5(path) -> h5py.File:
@@ -49,3 +52,27 @@ def open_result(path, allow_incomplete: bool = True, command: str = "stockbridge
         handle.close()
         raise InputError(f"{path}: damaged run file ({error})") from None
     return handle
+
+
+def read_sweep_records(path) -> tuple[dict, list[dict]]:
+    """Attributes and case records of a sweep file; foreign or damaged files refused."""
+    path = Path(path)
+    if not path.exists():
+        raise InputError(f"{path}: no such file")
+    handle = read_hdf5(path)
+    with handle:
+        if handle.attrs.get("format") != SWEEP_FORMAT or "cases" not in handle:
+            raise InputError(f"{path}: not a stockbridge sweep file")
+        try:
+            attrs = {k: handle.attrs[k] for k in ("base", "method", "vary")}
+            records = []
+            for key, group in handle["cases"].items():
+                record = {k: (v.item() if isinstance(v, np.generic) else v) for k, v in group.attrs.items()}
+                record["params"] = json.loads(record["params"])
+                record["id"] = key
+                records.append(record)
+        except (KeyError, OSError, ValueError) as error:
+            raise InputError(f"{path}: damaged sweep file ({error})") from None
+    attrs["vary"] = json.loads(attrs["vary"])
+    return attrs, records
+

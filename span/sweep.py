@@ -42,13 +42,12 @@ from .ebm_commands import ebm_input, layout
 from .fatigue import YEAR_S, safe_border_line
 from .fatigue_commands import parse_weibull, run_fatigue
 from .ranges import parse_values
-from .results import read_hdf5
+from .results import SWEEP_FORMAT
 from .run import run_scenario
 from .scenario import read_scenario_data, scenario_from_dict, set_key
 
 METHODS = ("time-domain", "ebm")
 SPEED_KEY = "wind.speed_m_s"
-SWEEP_FORMAT = "stockbridge sweep 1"
 
 
 @dataclass(frozen=True)
@@ -223,27 +222,3 @@ class SweepFile:
             for key, value in record.items():
                 if key not in ("id", "params"):
                     g.attrs[key] = value
-
-
-def read_sweep_records(path) -> tuple[dict, list[dict]]:
-    """Attributes and case records of a sweep file; foreign or damaged files refused."""
-    path = Path(path)
-    if not path.exists():
-        raise InputError(f"{path}: no such file")
-    handle = read_hdf5(path)
-    with handle:
-        if handle.attrs.get("format") != SWEEP_FORMAT or "cases" not in handle:
-            raise InputError(f"{path}: not a stockbridge sweep file")
-        try:
-            attrs = {k: handle.attrs[k] for k in ("base", "method", "vary")}
-            records = []
-            for key, group in handle["cases"].items():
-                record = {k: (v.item() if isinstance(v, np.generic) else v) for k, v in group.attrs.items()}
-                record["params"] = json.loads(record["params"])
-                record["id"] = key
-                records.append(record)
-        except (KeyError, OSError, ValueError) as error:
-            raise InputError(f"{path}: damaged sweep file ({error})") from None
-    attrs["vary"] = json.loads(attrs["vary"])
-    return attrs, records
-

@@ -15,7 +15,8 @@ from cable.errors import InputError
 
 from .commands import Report
 from .plots import plot_compare
-from .sweep import SPEED_KEY, SweepFile, case_id, evaluate_case, load_sweep, read_sweep_records
+from .results import read_sweep_records
+from .sweep import SPEED_KEY, SweepFile, case_id, evaluate_case, load_sweep
 
 
 def _client(args):

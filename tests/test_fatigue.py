@@ -112,3 +112,21 @@ def test_fatigue_refuses_foreign_corrupt_and_warns_incomplete(run_file, tmp_path
                        (["--strain-convention", "rms"], "--strain-convention")):
         out = _cli("fatigue", str(run_file), *args)
         assert out.returncode == 2 and flag in out.stderr
+
+
+def test_life_from_an_ebm_table_matches_a_hand_sum(tmp_path):
+    # one speed: damage/yr = fraction * f * year / N(E_a eps), with the Rayleigh fraction of the bin
+    out = _cli("ebm", "scenarios/drake-400m-dampers.toml", "--speeds", "3,4", "--json")
+    table = tmp_path / "t.json"
+    table.write_text(out.stdout)
+    rows = json.loads(out.stdout)["tables"][0]["rows"]
+    result = json.loads(_cli("fatigue", str(table), "--wind", "weibull:shape=2,scale=4", "--json").stdout)
+    clamp = result["placements"][0]["clamps"]["A"]
+    curve = safe_border_line(2)
+    edges = [2.5, 3.5, 4.5]
+    cdf = lambda v: 1 - math.exp(-(v / 4) ** 2)
+    hand = sum((cdf(edges[i + 1]) - cdf(edges[i])) * r["frequency_hz"] * 365.25 * 86400
+               / curve.cycles(68.9e9 * r["strain_89mm_A"] * 1e-12) for i, r in enumerate(rows))
+    assert clamp["damage_per_year"] == pytest.approx(hand, rel=1e-9)
+    assert clamp["life_years"] == pytest.approx(1 / hand, rel=1e-9)
+    assert _cli("fatigue", str(table)).returncode == 2  # a table needs a wind distribution
