@@ -40,7 +40,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from wind._kernels import WIND_NONE, WIND_WAKE, power_curve_coefficient, wake_update
+from wind._kernels import WIND_NONE, WIND_WAKE, power_curve_forces, wake_update
 
 GHOSTS = 3
 
@@ -223,15 +223,8 @@ def advance(y_prev, y_curr, intervals, ghost_sign, weights, node_mass, node_damp
                 for i in range(first, last):
                     wind_force[i] = wake_lift[i] * wind_state_b[i]
             else:
-                cos_t = np.cos(pc_omega * t)
-                sin_t = np.sin(pc_omega * t)
-                for i in range(first, last):
-                    re = wind_state_a[i] + pc_alpha * (2.0 * y_curr[i] * cos_t - wind_state_a[i])
-                    im = wind_state_b[i] + pc_alpha * (-2.0 * y_curr[i] * sin_t - wind_state_b[i])
-                    wind_state_a[i] = re
-                    wind_state_b[i] = im
-                    velocity = -pc_omega * (re * sin_t + im * cos_t)
-                    wind_force[i] = power_curve_coefficient(np.sqrt(re * re + im * im), pc_table, pc_step) * velocity
+                power_curve_forces(y_curr, t, pc_omega, pc_alpha, wind_state_a, wind_state_b, pc_table, pc_step,
+                                   first, last, wind_force)
             for i in range(first, last):
                 y_next[i] += scale * wind_force[i]
         if has_load:

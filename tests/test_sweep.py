@@ -130,3 +130,18 @@ def test_compare_refuses_foreign_and_truncated(tmp_path):
     for path in (foreign, truncated, tmp_path / "none.h5"):
         out = _cli("compare", str(path))
         assert out.returncode == 2 and out.stderr.count("\n") == 1 and "Traceback" not in out.stderr
+
+
+def test_sweep_on_an_existing_scheduler(tmp_path):
+    from dask.distributed import LocalCluster
+    cluster = LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None)
+    try:
+        path = _sweep_file(tmp_path, {"wind.speed_m_s": [3.0, 4.0]}, method="ebm")
+        out = tmp_path / "s.h5"
+        result = _cli("sweep", str(path), "-o", str(out), "--scheduler", cluster.scheduler_address, "--json")
+        assert result.returncode == 0, result.stderr
+        assert json.loads(result.stdout)["evaluated"] == 2
+    finally:
+        cluster.close()
+    bad = _cli("sweep", str(path), "-o", str(tmp_path / "b.h5"), "--scheduler", "tcp://127.0.0.1:9")
+    assert bad.returncode == 2 and "--scheduler" in bad.stderr

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from cable.errors import InputError
-from wind._kernels import power_curve_coefficient
-from wind.forcing import power_curve_coefficients
+from wind._kernels import power_curve_forces
+from wind.forcing import power_curve_forcing
 from wind.lockin import lock_in_sweep
 from wind.power import CURVES, EPRI_TABLES, find_curve, turbulence_factor
 from wind.shedding import shedding_frequency
@@ -50,22 +50,24 @@ def test_formula_control_values():
 
 @pytest.mark.parametrize("name,ratio", [("cigre", 0.25), ("rawlins-1983", 0.35), ("iec", 0.2)])
 def test_power_curve_force_delivers_the_curve_power_on_harmonic_motion(name, ratio):
-    # the span loop's force F = c(a) v (backward velocity, amplitude from y and v) on y = a sin(wt)
+    # the span loop's compiled force on a node moving y = a cos(w t + phi) at the Strouhal
+    # frequency: after the phasor filter settles, the cycle-averaged power equals P(a) of the curve
     curve, d, f = find_curve(name), 0.02814, 19.7
-    table, step = power_curve_coefficients(curve, f, d)
-    w = 2 * math.pi * f
     dt = 2.4e-4
-    a = ratio * d
-    t = np.arange(0, 2.0, dt)
-    y = a * np.sin(w * t)
-    work = 0.0
+    forcing = power_curve_forcing(3, curve, f * d / 0.185, d, dt)  # the speed that sheds at f
+    w = 2 * math.pi * f
+    a, phi = ratio * d, 0.7
+    re, im, out, y = np.zeros(3), np.zeros(3), np.zeros(3), np.zeros(3)
+    t = np.arange(0, 4.0, dt)
+    work, counted = 0.0, 0.0
     for n in range(1, len(t) - 1):
-        v = (y[n] - y[n - 1]) / dt
-        force = power_curve_coefficient(math.sqrt(y[n] ** 2 + (v / w) ** 2), table, step) * v
-        work += force * (y[n + 1] - y[n - 1]) / 2
-    measured = work / (t[-2] - t[1])
-    expected = curve.power_per_length(a, f, d)
-    assert measured == pytest.approx(expected, rel=0.01)
+        y[1] = a * math.cos(w * t[n] + phi)
+        power_curve_forces(y, t[n], forcing.pc_omega, forcing.pc_alpha, re, im, forcing.pc_table, forcing.pc_step,
+                           1, 2, out)
+        if t[n] > 1.0:  # after the filter (tau = 3 periods) has settled
+            work += out[1] * (a * math.cos(w * t[n + 1] + phi) - a * math.cos(w * t[n - 1] + phi)) / 2
+            counted += dt
+    assert work / counted == pytest.approx(curve.power_per_length(a, f, d), rel=0.01)
 
 
 def test_wake_oscillator_locks_in_around_one_over_strouhal():

@@ -51,6 +51,23 @@ def power_curve_coefficient(amplitude, table, step):
 
 
 @njit(cache=True, error_model="numpy")
+def power_curve_forces(y, t, omega, alpha, state_re, state_im, table, step, first, last, out):
+    """Power-curve force per unit length [N/m] at nodes first..last-1 (module docstring).
+
+    Updates the demodulated phasor (state_re, state_im) with the displacement y at time t, then
+    out[i] = c(|A_i|) Re(i omega A_i e^{i omega t}).
+    """
+    cos_t = np.cos(omega * t)
+    sin_t = np.sin(omega * t)
+    for i in range(first, last):
+        re = state_re[i] + alpha * (2.0 * y[i] * cos_t - state_re[i])
+        im = state_im[i] + alpha * (-2.0 * y[i] * sin_t - state_im[i])
+        state_re[i] = re
+        state_im[i] = im
+        out[i] = power_curve_coefficient(np.sqrt(re * re + im * im), table, step) * (-omega * (re * sin_t + im * cos_t))
+
+
+@njit(cache=True, error_model="numpy")
 def cylinder_with_wake(mass, damping, stiffness, lift, omega, eps, coupling, dt, steps, y0, q0,
                        record_every, out_y, out_q):
     """1-DOF cylinder m y'' + c y' + k y = lift q coupled to one wake oscillator (leapfrog).
