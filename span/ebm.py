@@ -78,10 +78,13 @@ def wind_power(curve: PowerCurve, y0, frequency_hz, diameter_m, length_m, conven
 
 
 def _basis(s, x, left, right):
-    """Values and x-derivatives 0..3 of the four region basis functions at x (broadcast over cases)."""
+    """Values and x-derivatives 0..3 of the four region basis functions at x (broadcast over cases).
+
+    The outer region (right = None) has no growing term: its fourth function is identically zero.
+    """
     ik, q = s
-    funcs = [(ik, np.exp(ik * x)), (-ik, np.exp(-ik * x)),
-             (-q, np.exp(-q * (x - left))), (q, np.exp(q * (x - right)) if right is not None else 0 * q)]
+    growing = np.exp(q * (x - right)) if right is not None else np.zeros_like(q)
+    funcs = [(ik, np.exp(ik * x)), (-ik, np.exp(-ik * x)), (-q, np.exp(-q * (x - left))), (q, growing)]
     return np.stack([np.stack([v * r**d for r, v in funcs], axis=-1) for d in range(4)], axis=-2)
 
 
